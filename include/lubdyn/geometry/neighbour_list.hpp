@@ -1,0 +1,69 @@
+#pragma once
+// Verlet neighbour list with a skin, built by a Lees–Edwards-aware cell search (O(N)).
+//
+// The list holds every pair whose minimum-image centre distance is below
+// range + skin at build time. It stays valid (a superset of the pairs closer than `range`)
+// until the rebuild criterion fires; see needs_rebuild() for why the criterion is safe under
+// shear, where the affine motion alone moves neighbours by |d_y|·Δγ.
+#include <cstdint>
+#include <span>
+#include <vector>
+
+#include "lubdyn/geometry/shear_box.hpp"
+
+namespace lubdyn::geometry {
+
+struct NeighbourPair {
+  int i;  // i < j
+  int j;
+  friend bool operator==(const NeighbourPair&, const NeighbourPair&) = default;
+};
+
+/// Stable 64-bit key of an unordered pair (i < j), for carrying per-pair state across rebuilds.
+inline std::uint64_t pair_key(int i, int j) {
+  return (static_cast<std::uint64_t>(static_cast<std::uint32_t>(i)) << 32) |
+         static_cast<std::uint32_t>(j);
+}
+
+/// All pairs with minimum-image distance < cutoff by the O(N²) double loop (reference and
+/// unbounded domains). `positions` holds x,y,z per particle.
+std::vector<NeighbourPair> brute_force_pairs(const ShearBox& box, std::span<const double> positions,
+                                             double strain, double cutoff);
+
+/// Same set by a cell search that accounts for the Lees–Edwards shift of the rows above and
+/// below the primary cell. Pairs are returned sorted by (i, j).
+std::vector<NeighbourPair> cell_search_pairs(const ShearBox& box, std::span<const double> positions,
+                                             double strain, double cutoff);
+
+class NeighbourList {
+ public:
+  /// `range`: centre distance that must be covered (2 + lubrication cutoff); `skin` > 0.
+  NeighbourList(double range, double skin) : range_(range), skin_(skin) {}
+
+  double range() const { return range_; }
+  double skin() const { return skin_; }
+  double list_cutoff() const { return range_ + skin_; }
+
+  /// True when some pair outside the list could now be closer than `range`.
+  /// Criterion: 2·max_i|a_i| + (range + skin)·|γ − γ₀| ≥ skin, where a_i is the displacement
+  /// of particle i since the build minus its affine part (y_i(γ₀)·(γ − γ₀), 0, 0). A pair that
+  /// can come within `range` has |d_y| < range + skin, so its separation changed by at most
+  /// |a_i| + |a_j| + |d_y|·|γ − γ₀|.
+  bool needs_rebuild(std::span<const double> positions, double strain) const;
+
+  void build(const ShearBox& box, std::span<const double> positions, double strain);
+
+  const std::vector<NeighbourPair>& pairs() const { return pairs_; }
+  bool built() const { return !reference_.empty(); }
+  std::int64_t builds() const { return builds_; }
+
+ private:
+  double range_;
+  double skin_;
+  std::vector<NeighbourPair> pairs_;
+  std::vector<double> reference_;
+  double reference_strain_ = 0.0;
+  std::int64_t builds_ = 0;
+};
+
+}  // namespace lubdyn::geometry

@@ -1,0 +1,28 @@
+#pragma once
+// The one interface through which integrators see the physical model.
+//
+// The state is a flat array (a SUNDIALS serial N_Vector's data): here the unwrapped particle
+// positions, 3 per particle. Strain plays the role of time (MODEL.md §1).
+#include <cstddef>
+
+namespace lubdyn::integrators {
+
+class DynamicsModel {
+ public:
+  virtual ~DynamicsModel() = default;
+
+  virtual std::size_t state_size() const = 0;
+
+  /// dx/dγ at (strain, x) — one mobility solve. Friction springs are held fixed.
+  virtual void velocities(double strain, const double* x, double* dxdt) = 0;
+
+  /// Same as velocities() at the accepted state that starts a step. The model keeps what the
+  /// spring update of end_step() needs from this evaluation (ΔU_t, |F_n|: MODEL.md §4 2–3).
+  virtual void begin_step(double strain, const double* x, double* dxdt) = 0;
+
+  /// The step from strain_old to strain_new has been accepted with state x_new: update the
+  /// friction springs with Δγ = strain_new − strain_old and register contact onset and loss.
+  virtual void end_step(double strain_old, double strain_new, const double* x_new) = 0;
+};
+
+}  // namespace lubdyn::integrators

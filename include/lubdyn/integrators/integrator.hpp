@@ -1,0 +1,28 @@
+#pragma once
+// Integrators advance the state of a DynamicsModel in strain; they know nothing else of it.
+#include <cstdint>
+#include <string>
+
+#include "lubdyn/integrators/dynamics_model.hpp"
+#include "lubdyn/integrators/state_vector.hpp"
+
+namespace lubdyn::integrators {
+
+struct IntegratorStats {
+  std::int64_t steps = 0;
+  std::int64_t rhs_evaluations = 0;  // = mobility solves requested by the integrator
+};
+
+class Integrator {
+ public:
+  virtual ~Integrator() = default;
+  /// Take one step from `strain` (never past `target`); returns the new strain. `state` is
+  /// updated in place and end_step() has been called on the model when this returns.
+  virtual double step(DynamicsModel& model, double strain, StateVector& state, double target) = 0;
+  /// Velocities dx/dγ at the start of the most recent step (from begin_step).
+  virtual const StateVector& last_velocities() const = 0;
+  virtual IntegratorStats stats() const = 0;
+  virtual std::string name() const = 0;
+};
+
+}  // namespace lubdyn::integrators

@@ -1,0 +1,81 @@
+#pragma once
+// The validated configuration of `lubdyn run` and `lubdyn pair` (keys: ../configs/README.md).
+#include <array>
+#include <cstdint>
+#include <optional>
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+#include "lubdyn/model/suspension_model.hpp"
+
+namespace lubdyn::io {
+
+enum class IntegratorKind { ab4, cvode };
+
+struct IntegratorConfig {
+  IntegratorKind kind = IntegratorKind::ab4;
+  double dt = 2e-4;            // ab4
+  double rtol = 1e-6;          // cvode
+  double atol = 1e-9;          // cvode
+  int max_order = 12;          // cvode (Adams: 1–12)
+  double max_step = 0.0;       // cvode, 0 = unlimited
+};
+
+struct ParticlesConfig {
+  int count = 0;                 // N (given or derived from φ)
+  double volume_fraction = 0.0;  // φ (given or derived from N)
+  double box_length = 20.0;
+  std::uint64_t seed = 1;
+  std::string initial_state;     // CSV file with x,y,z rows; empty = random placement
+};
+
+struct RunPhaseConfig {
+  double warmup_strain = 0.0;
+  double strain = 0.0;
+  double sample_interval = 0.1;
+  double checkpoint_interval = 5.0;
+  double initial_strain = 0.0;
+};
+
+struct OutputConfig {
+  std::string dir = "out/run";
+  bool velocities = true;
+  bool contacts = false;
+};
+
+struct CommonConfig {
+  model::ModelParameters model;
+  // The user's contact inputs (ContactLaw holds the derived stiffnesses).
+  double delta_over_roughness = 0.05;
+  double tangential_stiffness_factor = 2.0 / 7.0;
+  double max_overlap = 0.05;
+  IntegratorConfig integrator;
+  OutputConfig output;
+  nlohmann::json resolved;  // the config with all defaults, as written to the outputs
+  std::string file;
+};
+
+struct RunConfig : CommonConfig {
+  ParticlesConfig particles;
+  RunPhaseConfig run;
+};
+
+struct PairConfig : CommonConfig {
+  std::array<double, 3> initial_separation{-4.0, 0.3, 0.0};
+  double max_strain = 200.0;
+  double output_interval = 0.002;  // strain between pair.csv rows (contact events always written)
+};
+
+/// Read and validate; throws ConfigError listing every problem. Nothing is written.
+RunConfig load_run_config(const std::string& path);
+PairConfig load_pair_config(const std::string& path);
+/// Validate a config already in memory (`file` is used in messages).
+RunConfig parse_run_config(const nlohmann::json& root, const std::string& file);
+PairConfig parse_pair_config(const nlohmann::json& root, const std::string& file);
+
+/// N = round(φ L³ / (4π/3)) (MODEL.md §7).
+int particle_count_for(double volume_fraction, double box_length);
+double volume_fraction_for(int count, double box_length);
+
+}  // namespace lubdyn::io

@@ -1,0 +1,46 @@
+#pragma once
+// One interface for the mobility solve (D + Σ R) x = b of MODEL.md §2, with interchangeable
+// back-ends: CHOLMOD supernodal Cholesky (default), KLU, and block-Jacobi preconditioned CG.
+#include <memory>
+#include <stdexcept>
+#include <string>
+
+#include <Eigen/Core>
+
+#include "lubdyn/mobility/resistance_matrix.hpp"
+
+namespace lubdyn::mobility {
+
+enum class SolverKind { cholmod, klu, cg };
+
+struct SolverOptions {
+  SolverKind kind = SolverKind::cholmod;
+  double cg_tolerance = 1e-10;   // relative residual |r|/|b| (cg only)
+  int cg_max_iterations = 20000;  // cg only
+};
+
+/// A solve that could not be completed (matrix not positive definite, CG not converged, ...).
+class SolveError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+struct SolveStats {
+  int iterations = 0;        // CG iterations (0 for direct solvers)
+  double residual = 0.0;     // relative residual reported by the back-end (CG)
+};
+
+class MobilitySolver {
+ public:
+  virtual ~MobilitySolver() = default;
+  /// Solve A x = b. On entry x holds the previous solution (warm start for CG; ignored by the
+  /// direct solvers). The symbolic analysis is redone only when A.pattern_version() changes.
+  virtual SolveStats solve(const ResistanceMatrix& a, const Eigen::VectorXd& b,
+                           Eigen::VectorXd& x) = 0;
+  virtual std::string name() const = 0;
+};
+
+std::unique_ptr<MobilitySolver> make_mobility_solver(const SolverOptions& options);
+std::string to_string(SolverKind kind);
+
+}  // namespace lubdyn::mobility

@@ -1,0 +1,58 @@
+#pragma once
+// The 6N×6N resistance matrix D + Σ R_αβ of MODEL.md §2 on a fixed block sparsity pattern.
+//
+// The pattern holds a 6×6 block for every particle (drag) and for every neighbour-list pair,
+// whether or not the pair is inside the lubrication range at this instant: entries outside
+// the range are stored as explicit zeros. The pattern (and with it the solvers' symbolic
+// analysis) therefore changes only when the neighbour list is rebuilt, not every time a pair
+// crosses h = h_c (PERF.md: LF_DEM spends ~40% of its time re-analysing).
+//
+// Storage: compressed sparse column, both triangles, sorted row indices — the layout that
+// CHOLMOD (viewed as stype = −1, which ignores the upper part), KLU and Eigen all accept.
+#include <cstdint>
+#include <span>
+#include <vector>
+
+#include <Eigen/SparseCore>
+
+#include "lubdyn/geometry/neighbour_list.hpp"
+#include "lubdyn/geometry/vec3.hpp"
+
+namespace lubdyn::mobility {
+
+using SparseMatrix = Eigen::SparseMatrix<double, Eigen::ColMajor, int>;
+
+class ResistanceMatrix {
+ public:
+  /// Build the block pattern for `particles` spheres and the given pairs (i < j).
+  void set_pattern(int particles, std::span<const geometry::NeighbourPair> pairs);
+
+  /// Zero all values and put the Stokes drag on the diagonal: I for translation, (4/3) I for
+  /// rotation (MODEL.md §2, eq. 2.4).
+  void reset_to_drag();
+
+  /// Add the four blocks of pair `pair_index` (index into the pairs given to set_pattern):
+  /// aa → (i,i), ab → (i,j), ba → (j,i), bb → (j,j).
+  void add_pair(std::size_t pair_index, const Mat6& aa, const Mat6& ab, const Mat6& ba,
+                const Mat6& bb);
+
+  const SparseMatrix& matrix() const { return matrix_; }
+  int particles() const { return particles_; }
+  /// Incremented whenever the pattern changes; solvers redo their symbolic analysis then.
+  std::int64_t pattern_version() const { return pattern_version_; }
+
+ private:
+  // Offset of block (row block I, column block J) in column 6J of the value array:
+  // value index of entry (6I + r, 6J + c) is column_start(6J + c) + block_offset + r.
+  void add_block(int column_block, int block_offset, const Mat6& block);
+
+  SparseMatrix matrix_;
+  int particles_ = 0;
+  std::vector<int> diagonal_offset_;     // per particle
+  std::vector<int> pair_offset_ij_;      // block (i, j) in column block j
+  std::vector<int> pair_offset_ji_;      // block (j, i) in column block i
+  std::vector<geometry::NeighbourPair> pairs_;
+  std::int64_t pattern_version_ = 0;
+};
+
+}  // namespace lubdyn::mobility

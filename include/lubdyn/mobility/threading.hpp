@@ -1,0 +1,10 @@
+#pragma once
+// Thread counts of the libraries under the mobility solve. Debian's CHOLMOD uses OpenMP
+// with a hard-coded num_threads(4) in places and OpenBLAS its own pool; on a 2-core machine
+// both must be capped or they oversubscribe (NOTES.md).
+namespace lubdyn::mobility {
+
+/// Cap OpenBLAS and OpenMP at `threads` (≥ 1) for the rest of the process.
+void set_solver_threads(int threads);
+
+}  // namespace lubdyn::mobility

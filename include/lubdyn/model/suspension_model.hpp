@@ -1,0 +1,115 @@
+#pragma once
+// The suspension's equation of motion: from positions to velocities by one mobility solve
+// (MODEL.md §2), with lubrication (§3), Hertz contact and Cundall–Strack springs (§4) in a
+// Lees–Edwards box or unbounded shear (§5). This is what the integrators see, through
+// integrators::DynamicsModel.
+#include <cstdint>
+#include <memory>
+#include <stdexcept>
+#include <unordered_map>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "lubdyn/geometry/neighbour_list.hpp"
+#include "lubdyn/geometry/shear_box.hpp"
+#include "lubdyn/integrators/dynamics_model.hpp"
+#include "lubdyn/mobility/mobility_solver.hpp"
+#include "lubdyn/mobility/resistance_matrix.hpp"
+#include "lubdyn/physics/contact.hpp"
+#include "lubdyn/physics/lubrication.hpp"
+
+namespace lubdyn::model {
+
+struct ModelParameters {
+  physics::ContactLaw contact{};
+  double lubrication_cutoff = 0.5;  // h_c
+  double gap_floor = 1e-6;          // lubrication evaluated at max(h, gap_floor)
+  double neighbour_skin = 0.3;      // Verlet skin, in radii
+  mobility::SolverOptions solver{};
+};
+
+/// A pair in contact (h ≤ 2ε at the last step boundary) and its spring.
+struct Contact {
+  int i = 0, j = 0;
+  Vec3 spring = Vec3::Zero();  // ξ_αβ
+  physics::FrictionRegime regime = physics::FrictionRegime::none;
+  // Kinematics at the start of the current step (filled by begin_step).
+  Vec3 surface_velocity = Vec3::Zero();  // ΔU_t
+  double normal_force = 0.0;             // |F_n|
+  Vec3 normal = Vec3::Zero();
+  double gap = 0.0;
+};
+
+struct ModelCounters {
+  std::int64_t mobility_solves = 0;
+  std::int64_t gap_floor_uses = 0;  // pair evaluations that used the gap floor
+  std::int64_t cg_iterations = 0;
+  std::int64_t contact_onsets = 0;
+  std::int64_t contact_losses = 0;
+};
+
+/// NaN/Inf in the state or the solution: the run cannot go on.
+class NumericalFault : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+class SuspensionModel final : public integrators::DynamicsModel {
+ public:
+  SuspensionModel(geometry::ShearBox box, int particles, ModelParameters parameters);
+
+  std::size_t state_size() const override { return 3 * static_cast<std::size_t>(particles_); }
+  void velocities(double strain, const double* x, double* dxdt) override;
+  void begin_step(double strain, const double* x, double* dxdt) override;
+  void end_step(double strain_old, double strain_new, const double* x_new) override;
+
+  /// Register every pair in contact at (strain, x) with a zero spring (start of a run).
+  void initialize_contacts(double strain, const double* x);
+  /// Set the spring of contact (i, j), registering it if needed (restart; tests).
+  void set_contact_spring(int i, int j, const Vec3& spring);
+
+  int particles() const { return particles_; }
+  const geometry::ShearBox& box() const { return box_; }
+  const ModelParameters& parameters() const { return parameters_; }
+  const geometry::NeighbourList& neighbour_list() const { return neighbours_; }
+
+  /// Disturbance velocities (Ũ, Ω̃) per particle from the most recent solve (6N).
+  const Eigen::VectorXd& disturbance() const { return solution_; }
+  /// Full angular velocity Ω∞ + Ω̃ of particle i from the most recent solve.
+  Vec3 angular_velocity(int i) const;
+  /// Smallest gap among neighbour pairs at (strain, x), without a solve.
+  double minimum_gap(double strain, const double* x);
+  /// Smallest gap among neighbour pairs in the most recent evaluation.
+  double min_gap() const { return min_gap_; }
+  /// Contacts registered at the last step boundary.
+  const std::unordered_map<std::uint64_t, Contact>& contacts() const { return contacts_; }
+  const ModelCounters& counters() const { return counters_; }
+
+ private:
+  struct PairGeometry {
+    Vec3 separation;  // minimum image r_β − r_α
+    Vec3 normal;
+    double gap;
+  };
+  PairGeometry pair_geometry(int i, int j, const double* x, double strain) const;
+  void ensure_neighbour_list(double strain, const double* x);
+  void evaluate(double strain, const double* x, double* dxdt);
+  /// Add every listed pair with h ≤ 2ε that is not yet a contact, with ξ = 0. Returns how many.
+  int register_new_contacts(double strain, const double* x);
+
+  geometry::ShearBox box_;
+  int particles_;
+  ModelParameters parameters_;
+  physics::GapGuard gap_guard_;
+  geometry::NeighbourList neighbours_;
+  mobility::ResistanceMatrix resistance_;
+  std::unique_ptr<mobility::MobilitySolver> solver_;
+  Eigen::VectorXd rhs_;
+  Eigen::VectorXd solution_;
+  std::unordered_map<std::uint64_t, Contact> contacts_;
+  double min_gap_ = 0.0;
+  ModelCounters counters_;
+};
+
+}  // namespace lubdyn::model

@@ -1,0 +1,30 @@
+#pragma once
+// Initial configurations (MODEL.md §7): random sequential placement without overlap, or a
+// CSV file of positions.
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace lubdyn::simulation {
+
+struct Placement {
+  std::vector<double> positions;  // x, y, z per particle, in [0, L)³
+  double placement_radius;        // radius used for the overlap test (1 or reduced)
+  std::int64_t attempts;
+};
+
+/// Random sequential addition of `count` spheres in a cubic periodic box at strain 0.
+/// Each sphere is drawn uniformly and redrawn until it overlaps no earlier one, using
+/// `placement_radius` (≤ 1) for the test. Throws if max_attempts is exhausted.
+Placement random_sequential_placement(int count, double box_length, double placement_radius,
+                                      std::uint64_t seed, std::int64_t max_attempts = 200000000);
+
+/// Placement radius for volume fraction φ. MODEL.md §7 asks for 0.8 at φ ≥ 0.45; full-radius
+/// random sequential addition jams near φ ≈ 0.38, so lubdyn uses 0.8 from φ = 0.35 up.
+double placement_radius_for(double volume_fraction);
+
+/// Positions from a CSV file: one "x,y,z" row per particle, an optional header row, '#'
+/// comments. Throws std::runtime_error naming the file and line on any problem.
+std::vector<double> read_positions_csv(const std::string& path);
+
+}  // namespace lubdyn::simulation

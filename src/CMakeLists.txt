@@ -1,0 +1,37 @@
+configure_file(${PROJECT_SOURCE_DIR}/include/lubdyn/version.hpp.in
+               ${PROJECT_BINARY_DIR}/generated/lubdyn/version.hpp @ONLY)
+
+# One library per layer would be overkill at this size; one core library whose sources are
+# grouped by layer (see ARCHITECTURE.md), and the CLI on top.
+add_library(lubdyn_core
+  geometry/neighbour_list.cpp
+  physics/lubrication.cpp
+  physics/contact.cpp
+  mobility/resistance_matrix.cpp
+  mobility/cholmod_solver.cpp
+  mobility/klu_solver.cpp
+  mobility/cg_solver.cpp
+  mobility/mobility_solver.cpp
+  mobility/threading.cpp
+  model/suspension_model.cpp
+  integrators/adams_bashforth4.cpp
+  io/config_reader.cpp
+  io/run_config.cpp
+  io/output_files.cpp
+  io/h5md_writer.cpp
+  simulation/initial_state.cpp
+  simulation/progress.cpp
+  simulation/run_driver.cpp
+  simulation/pair_driver.cpp
+)
+target_include_directories(lubdyn_core PUBLIC
+  ${PROJECT_SOURCE_DIR}/include ${PROJECT_BINARY_DIR}/generated)
+target_compile_options(lubdyn_core PRIVATE ${LUBDYN_WARNINGS})
+target_link_libraries(lubdyn_core
+  PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json SUNDIALS::cvode SUNDIALS::nvecserial
+         SUNDIALS::sunnonlinsolfixedpoint
+  PRIVATE SuiteSparse::cholmod SuiteSparse::klu hdf5::hdf5 OpenMP::OpenMP_CXX ${OPENBLAS_LIBRARY})
+
+add_executable(lubdyn cli/main.cpp cli/run_command.cpp cli/pair_command.cpp cli/thread_environment.cpp)
+target_compile_options(lubdyn PRIVATE ${LUBDYN_WARNINGS})
+target_link_libraries(lubdyn PRIVATE lubdyn_core CLI11::CLI11)

@@ -1,0 +1,26 @@
+#pragma once
+// The subcommands behind src/cli/main.cpp.
+#include <string>
+
+namespace lubdyn::cli {
+
+struct RunArguments {
+  std::string config;
+  std::string out;
+  bool resume = false;
+  bool force = false;
+  bool quiet = false;
+  int threads = 1;
+};
+
+struct PairArguments {
+  std::string config;
+  std::string out;
+  bool force = false;
+  bool quiet = false;
+};
+
+int run_command(const RunArguments& args);
+int pair_command(const PairArguments& args);
+
+}  // namespace lubdyn::cli

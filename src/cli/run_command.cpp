@@ -1,0 +1,33 @@
+#include <cstdio>
+
+#include "commands.hpp"
+#include "lubdyn/io/output_files.hpp"
+#include "lubdyn/io/run_config.hpp"
+#include "lubdyn/mobility/threading.hpp"
+#include "lubdyn/simulation/run_driver.hpp"
+
+namespace lubdyn::cli {
+
+int run_command(const RunArguments& args) {
+  // Validate everything before touching the output directory.
+  io::RunConfig config = io::load_run_config(args.config);
+  if (args.resume)
+    throw std::runtime_error("--resume: checkpoints are not written by this version yet");
+  const std::string dir = args.out.empty() ? config.output.dir : args.out;
+  config.resolved["output"]["dir"] = dir;
+  io::prepare_output_directory(dir, args.force);
+  mobility::set_solver_threads(args.threads);
+
+  simulation::RunOptions options;
+  options.output_dir = dir;
+  options.quiet = args.quiet;
+  options.threads = args.threads;
+  const auto summary = simulation::run_simulation(config, options);
+  if (!args.quiet)
+    std::fprintf(stderr, "lubdyn: wrote %s/summary.json (%.3g strain/s, N_c = %.3f)\n", dir.c_str(),
+                 summary.at("strain_per_second").get<double>(),
+                 summary.at("contacts_per_particle_mean").get<double>());
+  return 0;
+}
+
+}  // namespace lubdyn::cli

@@ -1,0 +1,124 @@
+#include "lubdyn/geometry/neighbour_list.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+namespace lubdyn::geometry {
+namespace {
+
+Vec3 position_of(std::span<const double> positions, int i) {
+  return Vec3(positions[3 * i], positions[3 * i + 1], positions[3 * i + 2]);
+}
+
+int floor_div(int a, int b) { return (a >= 0) ? a / b : -((-a + b - 1) / b); }
+int positive_mod(int a, int b) { return ((a % b) + b) % b; }
+
+}  // namespace
+
+std::vector<NeighbourPair> brute_force_pairs(const ShearBox& box, std::span<const double> positions,
+                                             double strain, double cutoff) {
+  const int n = static_cast<int>(positions.size() / 3);
+  std::vector<NeighbourPair> pairs;
+  const double cutoff2 = cutoff * cutoff;
+  for (int i = 0; i < n; ++i)
+    for (int j = i + 1; j < n; ++j) {
+      const Vec3 d = box.minimum_image(position_of(positions, j) - position_of(positions, i), strain);
+      if (d.squaredNorm() < cutoff2) pairs.push_back({i, j});
+    }
+  return pairs;
+}
+
+std::vector<NeighbourPair> cell_search_pairs(const ShearBox& box, std::span<const double> positions,
+                                             double strain, double cutoff) {
+  if (!box.periodic()) return brute_force_pairs(box, positions, strain, cutoff);
+  const double length = box.length();
+  if (!(2.0 * cutoff < length))
+    throw std::invalid_argument("neighbour search: box length must exceed twice the list cutoff");
+
+  const int n = static_cast<int>(positions.size() / 3);
+  const int cells_per_side = std::max(1, static_cast<int>(std::floor(length / cutoff)));
+  const double cell_size = length / cells_per_side;
+  const double offset = std::fmod(strain * length, length);  // Lees–Edwards x shift of the row above
+
+  // Bin the wrapped positions.
+  std::vector<Vec3> wrapped(n);
+  std::vector<int> cell_of(n);
+  auto cell_index = [&](int cx, int cy, int cz) {
+    return (cz * cells_per_side + cy) * cells_per_side + cx;
+  };
+  auto clamp_cell = [&](double coordinate) {
+    return std::min(cells_per_side - 1, static_cast<int>(coordinate / cell_size));
+  };
+  const int cell_count = cells_per_side * cells_per_side * cells_per_side;
+  std::vector<int> head(cell_count, -1), next(n, -1);
+  for (int i = 0; i < n; ++i) {
+    wrapped[i] = box.wrap(position_of(positions, i), strain);
+    const int c = cell_index(clamp_cell(wrapped[i].x()), clamp_cell(wrapped[i].y()),
+                             clamp_cell(wrapped[i].z()));
+    cell_of[i] = c;
+    next[i] = head[c];
+    head[c] = i;
+  }
+
+  std::vector<NeighbourPair> pairs;
+  std::vector<int> candidate_cells;
+  const double cutoff2 = cutoff * cutoff;
+  for (int i = 0; i < n; ++i) {
+    const Vec3& w = wrapped[i];
+    candidate_cells.clear();
+    const int y_lo = static_cast<int>(std::floor((w.y() - cutoff) / cell_size));
+    const int y_hi = static_cast<int>(std::floor((w.y() + cutoff) / cell_size));
+    const int z_lo = static_cast<int>(std::floor((w.z() - cutoff) / cell_size));
+    const int z_hi = static_cast<int>(std::floor((w.z() + cutoff) / cell_size));
+    for (int cy = y_lo; cy <= y_hi; ++cy) {
+      // Row k boxes up in y is shifted by k·γL in x: look where its images land near x_i.
+      const int k = floor_div(cy, cells_per_side);
+      const double shift = k * offset;
+      const int x_lo = static_cast<int>(std::floor((w.x() - cutoff - shift) / cell_size));
+      const int x_hi = static_cast<int>(std::floor((w.x() + cutoff - shift) / cell_size));
+      for (int cz = z_lo; cz <= z_hi; ++cz)
+        for (int cx = x_lo; cx <= x_hi; ++cx)
+          candidate_cells.push_back(cell_index(positive_mod(cx, cells_per_side),
+                                               positive_mod(cy, cells_per_side),
+                                               positive_mod(cz, cells_per_side)));
+    }
+    std::sort(candidate_cells.begin(), candidate_cells.end());
+    candidate_cells.erase(std::unique(candidate_cells.begin(), candidate_cells.end()),
+                          candidate_cells.end());
+    const Vec3 ri = position_of(positions, i);
+    for (int c : candidate_cells)
+      for (int j = head[c]; j >= 0; j = next[j]) {
+        if (j <= i) continue;
+        const Vec3 d = box.minimum_image(position_of(positions, j) - ri, strain);
+        if (d.squaredNorm() < cutoff2) pairs.push_back({i, j});
+      }
+  }
+  std::sort(pairs.begin(), pairs.end(), [](const NeighbourPair& a, const NeighbourPair& b) {
+    return a.i != b.i ? a.i < b.i : a.j < b.j;
+  });
+  return pairs;
+}
+
+bool NeighbourList::needs_rebuild(std::span<const double> positions, double strain) const {
+  if (reference_.size() != positions.size()) return true;
+  const double dstrain = strain - reference_strain_;
+  double max_a2 = 0.0;
+  const std::size_t n = positions.size() / 3;
+  for (std::size_t i = 0; i < n; ++i) {
+    const double ax = positions[3 * i] - reference_[3 * i] - reference_[3 * i + 1] * dstrain;
+    const double ay = positions[3 * i + 1] - reference_[3 * i + 1];
+    const double az = positions[3 * i + 2] - reference_[3 * i + 2];
+    max_a2 = std::max(max_a2, ax * ax + ay * ay + az * az);
+  }
+  return 2.0 * std::sqrt(max_a2) + list_cutoff() * std::abs(dstrain) >= skin_;
+}
+
+void NeighbourList::build(const ShearBox& box, std::span<const double> positions, double strain) {
+  pairs_ = cell_search_pairs(box, positions, strain, list_cutoff());
+  reference_.assign(positions.begin(), positions.end());
+  reference_strain_ = strain;
+  ++builds_;
+}
+
+}  // namespace lubdyn::geometry

@@ -1,0 +1,67 @@
+#include "lubdyn/integrators/adams_bashforth4.hpp"
+
+#include <algorithm>
+#include <stdexcept>
+
+namespace lubdyn::integrators {
+
+AdamsBashforth4::AdamsBashforth4(double dt, std::size_t size, const SundialsContext& context)
+    : dt_(dt),
+      stage_state_(size, context),
+      stage_derivative_(size, context),
+      stage_sum_(size, context) {
+  if (!(dt > 0.0)) throw std::invalid_argument("AB4: dt must be positive");
+  for (auto& h : history_) h = std::make_unique<StateVector>(size, context);
+}
+
+double AdamsBashforth4::step(DynamicsModel& model, double strain, StateVector& state,
+                             double target) {
+  // A fixed-step method cannot shorten a step without corrupting its history: the caller
+  // schedules output and run length in whole steps.
+  if (strain + dt_ > target + 1e-9 * dt_)
+    throw std::logic_error("AB4: step would pass the target strain");
+
+  // Shift the history and evaluate f_n at the accepted state (this also records the start-of-
+  // step kinematics for the spring update).
+  std::rotate(history_.rbegin(), history_.rbegin() + 1, history_.rend());
+  model.begin_step(strain, state.data(), history_[0]->data());
+  ++stats_.rhs_evaluations;
+  if (history_length_ < 4) ++history_length_;
+
+  if (history_length_ < 4) {
+    runge_kutta4_step(model, strain, state, dt_);
+  } else {
+    static constexpr double kCoefficients[4] = {55.0 / 24.0, -59.0 / 24.0, 37.0 / 24.0, -9.0 / 24.0};
+    N_Vector vectors[5] = {state.get(), history_[0]->get(), history_[1]->get(),
+                           history_[2]->get(), history_[3]->get()};
+    double weights[5] = {1.0, dt_ * kCoefficients[0], dt_ * kCoefficients[1],
+                         dt_ * kCoefficients[2], dt_ * kCoefficients[3]};
+    if (N_VLinearCombination(5, weights, vectors, state.get()) != 0)
+      throw std::runtime_error("N_VLinearCombination failed");
+  }
+  const double new_strain = strain + dt_;
+  model.end_step(strain, new_strain, state.data());
+  ++stats_.steps;
+  return new_strain;
+}
+
+void AdamsBashforth4::runge_kutta4_step(DynamicsModel& model, double strain, StateVector& state,
+                                        double dt) {
+  // k1 = history_[0] (already evaluated). sum accumulates k1 + 2k2 + 2k3 + k4.
+  const N_Vector x = state.get(), k1 = history_[0]->get();
+  const N_Vector stage = stage_state_.get(), k = stage_derivative_.get(), sum = stage_sum_.get();
+  N_VScale(1.0, k1, sum);
+  N_VLinearSum(1.0, x, 0.5 * dt, k1, stage);
+  model.velocities(strain + 0.5 * dt, stage_state_.data(), stage_derivative_.data());
+  N_VLinearSum(1.0, sum, 2.0, k, sum);
+  N_VLinearSum(1.0, x, 0.5 * dt, k, stage);
+  model.velocities(strain + 0.5 * dt, stage_state_.data(), stage_derivative_.data());
+  N_VLinearSum(1.0, sum, 2.0, k, sum);
+  N_VLinearSum(1.0, x, dt, k, stage);
+  model.velocities(strain + dt, stage_state_.data(), stage_derivative_.data());
+  N_VLinearSum(1.0, sum, 1.0, k, sum);
+  N_VLinearSum(1.0, x, dt / 6.0, sum, x);
+  stats_.rhs_evaluations += 3;
+}
+
+}  // namespace lubdyn::integrators

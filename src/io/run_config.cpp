@@ -1,0 +1,185 @@
+#include "lubdyn/io/run_config.hpp"
+
+#include <cmath>
+#include <filesystem>
+#include <numbers>
+
+#include "lubdyn/io/config_reader.hpp"
+
+namespace lubdyn::io {
+namespace {
+
+bool is_whole_multiple(double value, double step) {
+  const double ratio = value / step;
+  return std::abs(ratio - std::round(ratio)) <= 1e-6 * std::max(1.0, ratio);
+}
+
+/// Sections shared by `run` and `pair`: contact, lubrication, neighbour_list, integrator,
+/// solver, output.
+void read_common(ConfigReader& r, CommonConfig& c, const std::string& default_output_dir) {
+  for (const char* s : {"contact", "lubrication", "neighbour_list", "integrator", "solver", "output"})
+    r.declare_section(s);
+
+  const double roughness = r.number("contact", "roughness", std::nullopt, Range::open(0.0, 0.25));
+  const double friction = r.number("contact", "friction", std::nullopt, Range::non_negative());
+  c.delta_over_roughness = r.number("contact", "delta_over_roughness", 0.05, Range::open(0.0, 1.0));
+  c.tangential_stiffness_factor =
+      r.number("contact", "tangential_stiffness_factor", 2.0 / 7.0, Range::positive());
+  c.model.contact = physics::ContactLaw::from_parameters(roughness, friction, c.delta_over_roughness,
+                                                         c.tangential_stiffness_factor);
+
+  // ln(1/h) must stay positive inside the cutoff for R_αβ to be positive semi-definite.
+  c.model.lubrication_cutoff = r.number("lubrication", "cutoff", 0.5, Range::open(0.0, 1.0));
+  c.model.gap_floor = r.number("lubrication", "gap_floor", 1e-6, Range::open(0.0, 0.1));
+  c.max_overlap = r.number("lubrication", "max_overlap", 0.05, Range::open(0.0, 1.0));
+  if (2.0 * roughness >= c.model.lubrication_cutoff)
+    r.error("contact.roughness", "2ε must be below lubrication.cutoff (contacts must lie inside "
+                                 "the lubrication range)");
+  if (c.model.gap_floor >= c.model.lubrication_cutoff)
+    r.error("lubrication.gap_floor", "must be below lubrication.cutoff");
+
+  c.model.neighbour_skin = r.number("neighbour_list", "skin", 0.3, {0.0, 2.0, false, true});
+
+  const std::string integrator = r.choice("integrator", "kind", "ab4", {"ab4", "cvode"});
+  if (integrator == "cvode") {
+    c.integrator.kind = IntegratorKind::cvode;
+    c.integrator.rtol = r.number("integrator", "rtol", 1e-6, Range::open(0.0, 1.0));
+    c.integrator.atol = r.number("integrator", "atol", 1e-9, Range::open(0.0, 1.0));
+    c.integrator.max_order = static_cast<int>(r.integer("integrator", "max_order", 12, Range::closed(1, 12)));
+    c.integrator.max_step = r.number("integrator", "max_step", 0.0, Range::non_negative());
+    r.reject_if_present("integrator", "dt", "only used with integrator.kind = \"ab4\"");
+  } else {
+    c.integrator.kind = IntegratorKind::ab4;
+    c.integrator.dt = r.number("integrator", "dt", 2e-4, {0.0, 0.1, false, true});
+    for (const char* k : {"rtol", "atol", "max_order", "max_step"})
+      r.reject_if_present("integrator", k, "only used with integrator.kind = \"cvode\"");
+  }
+
+  const std::string solver = r.choice("solver", "kind", "cholmod", {"cholmod", "klu", "cg"});
+  if (solver == "cg") {
+    c.model.solver.kind = mobility::SolverKind::cg;
+    c.model.solver.cg_tolerance = r.number("solver", "tolerance", 1e-10, Range::open(0.0, 1.0));
+    c.model.solver.cg_max_iterations =
+        static_cast<int>(r.integer("solver", "max_iterations", 20000, Range::closed(1, 1e9)));
+  } else {
+    c.model.solver.kind = solver == "klu" ? mobility::SolverKind::klu : mobility::SolverKind::cholmod;
+    for (const char* k : {"tolerance", "max_iterations"})
+      r.reject_if_present("solver", k, "only used with solver.kind = \"cg\"");
+  }
+
+  c.output.dir = r.string("output", "dir", default_output_dir);
+  if (c.output.dir.empty()) r.error("output.dir", "must not be empty");
+  c.output.velocities = r.boolean("output", "velocities", true);
+  c.output.contacts = r.boolean("output", "contacts", false);
+  if (c.output.contacts)
+    r.error("output.contacts", "per-frame contact lists are not written by this version yet; "
+                               "set false");
+}
+
+}  // namespace
+
+int particle_count_for(double volume_fraction, double box_length) {
+  return static_cast<int>(
+      std::lround(volume_fraction * box_length * box_length * box_length / (4.0 * std::numbers::pi / 3.0)));
+}
+
+double volume_fraction_for(int count, double box_length) {
+  return count * (4.0 * std::numbers::pi / 3.0) / (box_length * box_length * box_length);
+}
+
+RunConfig parse_run_config(const nlohmann::json& root, const std::string& file) {
+  ConfigReader r(file, root);
+  RunConfig c;
+  c.file = file;
+  read_common(r, c, "out/run");
+  r.declare_section("particles");
+  r.declare_section("run");
+
+  auto& p = c.particles;
+  p.box_length = r.number("particles", "box_length", 20.0, Range::positive());
+  p.seed = static_cast<std::uint64_t>(r.integer("particles", "seed", 1, Range::closed(0, 9.0e18)));
+  p.initial_state = r.string("particles", "initial_state", "");
+  const bool has_phi = r.has("particles", "volume_fraction");
+  const bool has_count = r.has("particles", "count");
+  if (!p.initial_state.empty()) {
+    if (has_phi || has_count)
+      r.error("particles.initial_state", "N and φ follow from the initial state; remove "
+                                         "particles.volume_fraction / particles.count");
+    r.reject_if_present("particles", "volume_fraction", "not used with particles.initial_state");
+    r.reject_if_present("particles", "count", "not used with particles.initial_state");
+    if (!std::filesystem::is_regular_file(p.initial_state))
+      r.error("particles.initial_state", "file not found: " + p.initial_state);
+  } else if (has_phi && has_count) {
+    r.error("particles", "give either volume_fraction or count, not both");
+    r.reject_if_present("particles", "volume_fraction", "");
+    r.reject_if_present("particles", "count", "");
+  } else if (has_count) {
+    p.count = static_cast<int>(r.integer("particles", "count", std::nullopt, Range::closed(2, 1e6)));
+    p.volume_fraction = volume_fraction_for(p.count, p.box_length);
+    if (!(p.volume_fraction < 0.64))
+      r.error("particles.count", "gives volume fraction " + std::to_string(p.volume_fraction) +
+                                     ", above random close packing (0.64)");
+  } else {
+    // Random close packing (~0.64) bounds what a non-overlapping suspension can reach.
+    p.volume_fraction = r.number("particles", "volume_fraction", std::nullopt, Range::open(0.0, 0.64));
+    p.count = particle_count_for(p.volume_fraction, p.box_length);
+    if (p.count < 2 && has_phi)
+      r.error("particles.volume_fraction", "gives fewer than 2 particles in this box");
+    if (p.count > 1000000) r.error("particles.volume_fraction", "gives more than 10⁶ particles");
+  }
+  const double list_cutoff = 2.0 + c.model.lubrication_cutoff + c.model.neighbour_skin;
+  if (!(p.box_length > 2.0 * list_cutoff))
+    r.error("particles.box_length", "must exceed 2 × (2 + lubrication.cutoff + neighbour_list.skin) = " +
+                                        std::to_string(2.0 * list_cutoff) + " for a unique minimum image");
+
+  auto& run = c.run;
+  if (r.has("run", "warmup_strain") && root.at("run").at("warmup_strain").is_string()) {
+    r.reject_if_present("run", "warmup_strain",
+                        "\"auto\" (steady-state detection) is not available in this version; give "
+                        "a strain");
+  } else {
+    run.warmup_strain = r.number("run", "warmup_strain", 0.0, Range::non_negative());
+  }
+  run.strain = r.number("run", "strain", std::nullopt, Range::positive());
+  run.sample_interval = r.number("run", "sample_interval", 0.1, Range::positive());
+  run.checkpoint_interval = r.number("run", "checkpoint_interval", 5.0, Range::positive());
+  run.initial_strain = r.number("run", "initial_strain", 0.0, Range::any());
+  if (c.integrator.kind == IntegratorKind::ab4 && c.integrator.dt > 0.0) {
+    const double dt = c.integrator.dt;
+    if (run.sample_interval > 0.0 && !is_whole_multiple(run.sample_interval, dt))
+      r.error("run.sample_interval", "must be a whole number of integrator.dt steps");
+    if (run.strain > 0.0 && !is_whole_multiple(run.strain, dt))
+      r.error("run.strain", "must be a whole number of integrator.dt steps");
+    if (!is_whole_multiple(run.warmup_strain, dt))
+      r.error("run.warmup_strain", "must be a whole number of integrator.dt steps");
+  }
+
+  r.finish();
+  c.resolved = r.resolved();
+  return c;
+}
+
+PairConfig parse_pair_config(const nlohmann::json& root, const std::string& file) {
+  ConfigReader r(file, root);
+  PairConfig c;
+  c.file = file;
+  read_common(r, c, "out/pair");
+  r.declare_section("pair");
+  const auto sep = r.number_array("pair", "initial_separation", 3, std::vector<double>{-4.0, 0.3, 0.0});
+  std::copy(sep.begin(), sep.end(), c.initial_separation.begin());
+  const double distance = std::sqrt(sep[0] * sep[0] + sep[1] * sep[1] + sep[2] * sep[2]);
+  if (distance <= 2.0) r.error("pair.initial_separation", "spheres overlap at the start (|r| ≤ 2)");
+  // β approaches α only from upstream: relative flow is (y, 0, 0), so x and y need opposite signs.
+  if (!(sep[0] * sep[1] < 0.0))
+    r.error("pair.initial_separation", "x and y must have opposite signs (β starts upstream of α)");
+  c.max_strain = r.number("pair", "max_strain", 200.0, Range::positive());
+  c.output_interval = r.number("pair", "output_interval", 0.002, Range::positive());
+  r.finish();
+  c.resolved = r.resolved();
+  return c;
+}
+
+RunConfig load_run_config(const std::string& path) { return parse_run_config(read_json_file(path), path); }
+PairConfig load_pair_config(const std::string& path) { return parse_pair_config(read_json_file(path), path); }
+
+}  // namespace lubdyn::io

@@ -1,0 +1,82 @@
+#include "lubdyn/mobility/resistance_matrix.hpp"
+
+#include <algorithm>
+
+namespace lubdyn::mobility {
+
+void ResistanceMatrix::set_pattern(int particles, std::span<const geometry::NeighbourPair> pairs) {
+  particles_ = particles;
+  pairs_.assign(pairs.begin(), pairs.end());
+
+  // Block rows present in each block column, sorted.
+  std::vector<std::vector<int>> rows_of_column(particles);
+  for (int p = 0; p < particles; ++p) rows_of_column[p].push_back(p);
+  for (const auto& pr : pairs_) {
+    rows_of_column[pr.j].push_back(pr.i);
+    rows_of_column[pr.i].push_back(pr.j);
+  }
+  for (auto& rows : rows_of_column) std::sort(rows.begin(), rows.end());
+
+  const int dim = 6 * particles;
+  std::int64_t nnz = 0;
+  for (const auto& rows : rows_of_column) nnz += 36 * static_cast<std::int64_t>(rows.size());
+
+  matrix_ = SparseMatrix(dim, dim);
+  matrix_.resizeNonZeros(static_cast<Eigen::Index>(nnz));
+  int* outer = matrix_.outerIndexPtr();
+  int* inner = matrix_.innerIndexPtr();
+  int position = 0;
+  for (int column_block = 0; column_block < particles; ++column_block) {
+    const auto& rows = rows_of_column[column_block];
+    for (int c = 0; c < 6; ++c) {
+      outer[6 * column_block + c] = position;
+      for (int row_block : rows)
+        for (int r = 0; r < 6; ++r) inner[position++] = 6 * row_block + r;
+    }
+  }
+  outer[dim] = position;
+
+  auto offset_in_column = [&](int row_block, int column_block) {
+    const auto& rows = rows_of_column[column_block];
+    const auto it = std::lower_bound(rows.begin(), rows.end(), row_block);
+    return 6 * static_cast<int>(it - rows.begin());
+  };
+  diagonal_offset_.resize(particles);
+  for (int p = 0; p < particles; ++p) diagonal_offset_[p] = offset_in_column(p, p);
+  pair_offset_ij_.resize(pairs_.size());
+  pair_offset_ji_.resize(pairs_.size());
+  for (std::size_t k = 0; k < pairs_.size(); ++k) {
+    pair_offset_ij_[k] = offset_in_column(pairs_[k].i, pairs_[k].j);
+    pair_offset_ji_[k] = offset_in_column(pairs_[k].j, pairs_[k].i);
+  }
+  ++pattern_version_;
+}
+
+void ResistanceMatrix::reset_to_drag() {
+  std::fill_n(matrix_.valuePtr(), matrix_.nonZeros(), 0.0);
+  const int* outer = matrix_.outerIndexPtr();
+  double* values = matrix_.valuePtr();
+  for (int p = 0; p < particles_; ++p)
+    for (int c = 0; c < 6; ++c)
+      values[outer[6 * p + c] + diagonal_offset_[p] + c] = (c < 3) ? 1.0 : 4.0 / 3.0;
+}
+
+void ResistanceMatrix::add_block(int column_block, int block_offset, const Mat6& block) {
+  const int* outer = matrix_.outerIndexPtr();
+  double* values = matrix_.valuePtr();
+  for (int c = 0; c < 6; ++c) {
+    double* column = values + outer[6 * column_block + c] + block_offset;
+    for (int r = 0; r < 6; ++r) column[r] += block(r, c);
+  }
+}
+
+void ResistanceMatrix::add_pair(std::size_t k, const Mat6& aa, const Mat6& ab, const Mat6& ba,
+                                const Mat6& bb) {
+  const auto& pr = pairs_[k];
+  add_block(pr.i, diagonal_offset_[pr.i], aa);
+  add_block(pr.j, pair_offset_ij_[k], ab);
+  add_block(pr.i, pair_offset_ji_[k], ba);
+  add_block(pr.j, diagonal_offset_[pr.j], bb);
+}
+
+}  // namespace lubdyn::mobility

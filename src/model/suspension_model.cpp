@@ -1,0 +1,185 @@
+#include "lubdyn/model/suspension_model.hpp"
+
+#include <cmath>
+#include <limits>
+#include <span>
+#include <string>
+
+namespace lubdyn::model {
+namespace {
+
+Vec3 position_of(const double* x, int i) { return Vec3(x[3 * i], x[3 * i + 1], x[3 * i + 2]); }
+
+}  // namespace
+
+SuspensionModel::SuspensionModel(geometry::ShearBox box, int particles, ModelParameters parameters)
+    : box_(box),
+      particles_(particles),
+      parameters_(parameters),
+      gap_guard_{parameters.gap_floor},
+      neighbours_(2.0 + parameters.lubrication_cutoff, parameters.neighbour_skin),
+      solver_(mobility::make_mobility_solver(parameters.solver)),
+      rhs_(Eigen::VectorXd::Zero(6 * particles)),
+      solution_(Eigen::VectorXd::Zero(6 * particles)) {}
+
+Vec3 SuspensionModel::angular_velocity(int i) const {
+  return geometry::imposed_rotation() + solution_.segment<3>(6 * i + 3);
+}
+
+SuspensionModel::PairGeometry SuspensionModel::pair_geometry(int i, int j, const double* x,
+                                                             double strain) const {
+  const Vec3 d = box_.minimum_image(position_of(x, j) - position_of(x, i), strain);
+  const double distance = d.norm();
+  return {d, d / distance, distance - 2.0};
+}
+
+void SuspensionModel::ensure_neighbour_list(double strain, const double* x) {
+  const std::span<const double> positions(x, state_size());
+  if (!neighbours_.needs_rebuild(positions, strain)) return;
+  neighbours_.build(box_, positions, strain);
+  resistance_.set_pattern(particles_, neighbours_.pairs());
+}
+
+void SuspensionModel::evaluate(double strain, const double* x, double* dxdt) {
+  for (std::size_t k = 0; k < state_size(); ++k)
+    if (!std::isfinite(x[k]))
+      throw NumericalFault("non-finite position of particle " + std::to_string(k / 3) +
+                           " at strain " + std::to_string(strain));
+  ensure_neighbour_list(strain, x);
+
+  const auto& law = parameters_.contact;
+  const Mat3 rate_of_strain = geometry::imposed_strain_rate();
+  resistance_.reset_to_drag();
+  rhs_.setZero();
+  min_gap_ = std::numeric_limits<double>::infinity();
+
+  const auto& pairs = neighbours_.pairs();
+  for (std::size_t k = 0; k < pairs.size(); ++k) {
+    const int i = pairs[k].i, j = pairs[k].j;
+    const PairGeometry g = pair_geometry(i, j, x, strain);
+    if (!(g.gap > -2.0))
+      throw NumericalFault("particles " + std::to_string(i) + " and " + std::to_string(j) +
+                           " coincide at strain " + std::to_string(strain));
+    min_gap_ = std::min(min_gap_, g.gap);
+    if (g.gap <= parameters_.lubrication_cutoff) {
+      if (gap_guard_.floored(g.gap)) ++counters_.gap_floor_uses;
+      const double h = gap_guard_.effective_gap(g.gap);
+      const physics::LubricationBlocks blocks = physics::lubrication_resistance(g.normal, h);
+      resistance_.add_pair(k, blocks.aa, blocks.ab, blocks.ba, blocks.bb);
+      const auto strain_forces = physics::lubrication_strain_forces(g.normal, h, rate_of_strain);
+      rhs_.segment<6>(6 * i) += strain_forces.head<6>();
+      rhs_.segment<6>(6 * j) += strain_forces.tail<6>();
+    }
+    if (law.in_contact(g.gap)) {
+      // Hertz (2.6): −k_n(2ε−h)^{3/2} n on α, the opposite on β.
+      const Vec3 normal_force = law.hertz_normal_force_on_alpha(g.normal, g.gap);
+      rhs_.segment<3>(6 * i) += normal_force;
+      rhs_.segment<3>(6 * j) -= normal_force;
+      const auto it = contacts_.find(geometry::pair_key(i, j));
+      if (it != contacts_.end()) {
+        // Friction (2.10): +k_t ξ on α, −k_t ξ on β, torque n × k_t ξ on both.
+        const Vec3 friction = law.tangential_stiffness * it->second.spring;
+        const Vec3 torque = g.normal.cross(friction);
+        rhs_.segment<3>(6 * i) += friction;
+        rhs_.segment<3>(6 * j) -= friction;
+        rhs_.segment<3>(6 * i + 3) += torque;
+        rhs_.segment<3>(6 * j + 3) += torque;
+      }
+    }
+  }
+
+  const mobility::SolveStats stats = solver_->solve(resistance_, rhs_, solution_);
+  ++counters_.mobility_solves;
+  counters_.cg_iterations += stats.iterations;
+  if (!solution_.allFinite())
+    throw NumericalFault("mobility solve returned a non-finite velocity at strain " +
+                         std::to_string(strain));
+
+  for (int p = 0; p < particles_; ++p) {
+    const Vec3 u = geometry::imposed_velocity(position_of(x, p)) + solution_.segment<3>(6 * p);
+    dxdt[3 * p] = u.x();
+    dxdt[3 * p + 1] = u.y();
+    dxdt[3 * p + 2] = u.z();
+  }
+}
+
+void SuspensionModel::velocities(double strain, const double* x, double* dxdt) {
+  evaluate(strain, x, dxdt);
+}
+
+void SuspensionModel::begin_step(double strain, const double* x, double* dxdt) {
+  evaluate(strain, x, dxdt);
+  const auto& law = parameters_.contact;
+  for (auto& [key, c] : contacts_) {
+    const PairGeometry g = pair_geometry(c.i, c.j, x, strain);
+    const Vec6 ua = solution_.segment<6>(6 * c.i);
+    const Vec6 ub = solution_.segment<6>(6 * c.j);
+    c.normal = g.normal;
+    c.gap = g.gap;
+    c.normal_force = law.hertz_normal_force_magnitude(g.gap);
+    c.surface_velocity = physics::relative_surface_velocity(
+        g.normal, g.separation, ua.head<3>(), ub.head<3>(),
+        geometry::imposed_rotation() + ua.tail<3>(), geometry::imposed_rotation() + ub.tail<3>());
+  }
+}
+
+void SuspensionModel::end_step(double strain_old, double strain_new, const double* x_new) {
+  const double dstrain = strain_new - strain_old;
+  const auto& law = parameters_.contact;
+  // Persisting contacts: spring update (MODEL.md §4 steps 2–4); loss: forget (step 5).
+  for (auto it = contacts_.begin(); it != contacts_.end();) {
+    Contact& c = it->second;
+    const PairGeometry g = pair_geometry(c.i, c.j, x_new, strain_new);
+    if (!law.in_contact(g.gap)) {
+      it = contacts_.erase(it);
+      ++counters_.contact_losses;
+      continue;
+    }
+    const physics::SpringUpdate update = physics::update_tangential_spring(
+        law, c.spring, c.surface_velocity, c.normal_force, dstrain, g.normal);
+    c.spring = update.spring;
+    c.regime = update.regime;
+    ++it;
+  }
+  // Onset (step 1): new contacts start with ξ = 0.
+  counters_.contact_onsets += register_new_contacts(strain_new, x_new);
+}
+
+int SuspensionModel::register_new_contacts(double strain, const double* x) {
+  ensure_neighbour_list(strain, x);
+  int added = 0;
+  for (const auto& pr : neighbours_.pairs()) {
+    const std::uint64_t key = geometry::pair_key(pr.i, pr.j);
+    if (contacts_.count(key)) continue;
+    if (!parameters_.contact.in_contact(pair_geometry(pr.i, pr.j, x, strain).gap)) continue;
+    Contact c;
+    c.i = pr.i;
+    c.j = pr.j;
+    contacts_.emplace(key, c);
+    ++added;
+  }
+  return added;
+}
+
+double SuspensionModel::minimum_gap(double strain, const double* x) {
+  ensure_neighbour_list(strain, x);
+  double smallest = std::numeric_limits<double>::infinity();
+  for (const auto& pr : neighbours_.pairs())
+    smallest = std::min(smallest, pair_geometry(pr.i, pr.j, x, strain).gap);
+  return smallest;
+}
+
+void SuspensionModel::set_contact_spring(int i, int j, const Vec3& spring) {
+  if (i > j) std::swap(i, j);
+  Contact& c = contacts_[geometry::pair_key(i, j)];
+  c.i = i;
+  c.j = j;
+  c.spring = spring;
+}
+
+void SuspensionModel::initialize_contacts(double strain, const double* x) {
+  contacts_.clear();
+  register_new_contacts(strain, x);
+}
+
+}  // namespace lubdyn::model

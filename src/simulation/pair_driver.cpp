@@ -1,0 +1,182 @@
+#include "lubdyn/simulation/pair_driver.hpp"
+
+#include <chrono>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <numbers>
+
+#include "lubdyn/integrators/adams_bashforth4.hpp"
+#include "lubdyn/io/output_files.hpp"
+#include "lubdyn/model/suspension_model.hpp"
+#include "lubdyn/version.hpp"
+
+namespace lubdyn::simulation {
+namespace {
+
+const char* regime_name(physics::FrictionRegime r) {
+  switch (r) {
+    case physics::FrictionRegime::static_: return "static";
+    case physics::FrictionRegime::dynamic: return "dynamic";
+    case physics::FrictionRegime::none: break;
+  }
+  return "none";
+}
+
+/// Row at the current state; `model` has just evaluated velocities at (strain, x).
+PairRow make_row(const model::SuspensionModel& model, double strain, const double* x,
+                 const double* v) {
+  const Vec3 d(x[3] - x[0], x[4] - x[1], x[5] - x[2]);
+  const double distance = d.norm();
+  const Vec3 n = d / distance;
+  const Vec6 ua = model.disturbance().segment<6>(0);
+  const Vec6 ub = model.disturbance().segment<6>(6);
+  const Vec3 wa = model.angular_velocity(0), wb = model.angular_velocity(1);
+  const auto& law = model.parameters().contact;
+  PairRow row{};
+  row.strain = strain;
+  row.x = d.x();
+  row.y = d.y();
+  row.z = d.z();
+  row.h = distance - 2.0;
+  row.theta_deg = std::acos(std::clamp(-d.x() / distance, -1.0, 1.0)) * 180.0 / std::numbers::pi;
+  row.dUt = physics::relative_surface_velocity(n, d, ua.head<3>(), ub.head<3>(), wa, wb).norm();
+  row.rel_speed = Vec3(v[3] - v[0], v[4] - v[1], v[5] - v[2]).norm();
+  row.omega_r = wa.z() + wb.z() - 2.0 * geometry::imposed_rotation().z();
+  row.mu_fn = law.friction * law.hertz_normal_force_magnitude(row.h);
+  row.kt_xi = 0.0;
+  row.regime = "none";
+  const auto it = model.contacts().find(geometry::pair_key(0, 1));
+  if (it != model.contacts().end()) {
+    row.kt_xi = law.tangential_stiffness * it->second.spring.norm();
+    row.regime = regime_name(it->second.regime);
+  }
+  return row;
+}
+
+/// Strain at which the linear interpolant of a quantity between two steps crosses `level`.
+double crossing(double s0, double q0, double s1, double q1, double level) {
+  return q1 == q0 ? s1 : s0 + (s1 - s0) * (level - q0) / (q1 - q0);
+}
+
+void write_csv(const std::string& path, const std::vector<PairRow>& rows) {
+  const std::string temporary = path + ".tmp";
+  {
+    std::ofstream out(temporary, std::ios::trunc);
+    if (!out) throw io::OutputError(temporary + ": cannot open for writing");
+    out << "strain,x,y,z,h,theta_deg,dUt,rel_speed,Omega_r,kt_xi,mu_Fn,regime\n";
+    out.precision(12);
+    for (const auto& r : rows)
+      out << r.strain << ',' << r.x << ',' << r.y << ',' << r.z << ',' << r.h << ',' << r.theta_deg
+          << ',' << r.dUt << ',' << r.rel_speed << ',' << r.omega_r << ',' << r.kt_xi << ','
+          << r.mu_fn << ',' << r.regime << '\n';
+    if (!out) throw io::OutputError(temporary + ": write failed");
+  }
+  std::filesystem::rename(temporary, path);
+}
+
+}  // namespace
+
+PairResult run_pair(const io::PairConfig& config, const PairOptions& options) {
+  const auto wall_start = std::chrono::steady_clock::now();
+  if (config.integrator.kind != io::IntegratorKind::ab4)
+    throw std::runtime_error(config.file + ": integrator.kind: \"cvode\" is not available for "
+                                           "lubdyn pair in this version");
+  model::SuspensionModel model(geometry::ShearBox::unbounded(), 2, config.model);
+  integrators::SundialsContext context;
+  integrators::StateVector state(6, context), velocity(6, context);
+  const auto& s = config.initial_separation;
+  // Centred on the origin, where U∞ = 0, so the pair's centre stays put.
+  for (int a = 0; a < 3; ++a) {
+    state.data()[a] = -0.5 * s[a];
+    state.data()[3 + a] = 0.5 * s[a];
+  }
+  const double dt = config.integrator.dt;
+  integrators::AdamsBashforth4 integrator(dt, 6, context);
+  const auto& law = config.model.contact;
+  const double contact_gap = law.contact_gap();
+  const double x_start = s[0];
+
+  PairResult result;
+  double strain = 0.0;
+  model.initialize_contacts(strain, state.data());
+  const double output_interval = config.output_interval;
+  double next_output = 0.0;
+  double h_min = std::numeric_limits<double>::infinity();
+  nlohmann::json onset = nullptr, loss = nullptr, theta_onset = nullptr, theta_loss = nullptr;
+  int contact_episodes = 0;
+  PairRow previous{};
+  bool have_previous = false;
+  std::string stopped_by = "max_strain";
+
+  for (;;) {
+    model.begin_step(strain, state.data(), velocity.data());
+    PairRow row = make_row(model, strain, state.data(), velocity.data());
+    h_min = std::min(h_min, row.h);
+    bool event = false;
+    if (have_previous) {
+      if (previous.h > contact_gap && row.h <= contact_gap) {
+        const double at = crossing(previous.strain, previous.h, row.strain, row.h, contact_gap);
+        if (onset.is_null()) {
+          onset = at;
+          theta_onset = crossing(previous.h, previous.theta_deg, row.h, row.theta_deg, contact_gap);
+        }
+        ++contact_episodes;
+        event = true;
+      } else if (previous.h <= contact_gap && row.h > contact_gap) {
+        loss = crossing(previous.strain, previous.h, row.strain, row.h, contact_gap);
+        theta_loss = crossing(previous.h, previous.theta_deg, row.h, row.theta_deg, contact_gap);
+        event = true;
+      }
+    }
+    const bool passed = row.x / x_start <= -1.0;
+    const bool out_of_strain = strain + dt > config.max_strain + 1e-12;
+    if (passed) stopped_by = "passed";
+    if (event || strain >= next_output - 1e-12 || passed || out_of_strain) {
+      result.rows.push_back(row);
+      while (next_output <= strain + 1e-12) next_output += output_interval;
+    }
+    previous = row;
+    have_previous = true;
+    if (passed || out_of_strain) break;
+    strain = integrator.step(model, strain, state, strain + dt);
+  }
+
+  const PairRow& last = result.rows.back();
+  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
+  auto& summary = result.summary;
+  summary = {
+      {"lubdyn_version", kVersion},
+      {"y_initial", s[1]},
+      {"y_final", last.y},
+      {"final_strain", last.strain},
+      {"stopped_by", stopped_by},
+      {"contact_onset_strain", onset},
+      {"contact_loss_strain", loss},
+      {"contact_duration", (onset.is_null() || loss.is_null()) ? nlohmann::json(nullptr)
+                                                                : nlohmann::json(loss.get<double>() - onset.get<double>())},
+      {"contact_episodes", contact_episodes},
+      {"theta_onset_deg", theta_onset},
+      {"theta_loss_deg", theta_loss},
+      {"h_min", h_min},
+      {"roughness", law.roughness},
+      {"delta", law.delta},
+      {"friction", law.friction},
+      {"normal_stiffness", law.normal_stiffness},
+      {"tangential_stiffness", law.tangential_stiffness},
+      {"integrator", integrator.name()},
+      {"dt", dt},
+      {"steps", integrator.stats().steps},
+      {"mobility_solves", integrator.stats().rhs_evaluations},
+      {"gap_floor_uses", model.counters().gap_floor_uses},
+      {"wall_seconds", wall},
+  };
+  if (!options.output_dir.empty()) {
+    const std::filesystem::path dir(options.output_dir);
+    write_csv((dir / "pair.csv").string(), result.rows);
+    io::write_json_atomically((dir / "summary.json").string(), summary);
+  }
+  return result;
+}
+
+}  // namespace lubdyn::simulation
