@@ -12,7 +12,10 @@ namespace {
 
 class KluSolver final : public MobilitySolver {
  public:
-  KluSolver() { klu_defaults(&common_); }
+  KluSolver() {
+    klu_defaults(&common_);
+    common_.btf = 0;  // the resistance matrix is irreducible: block triangular form only costs time
+  }
   ~KluSolver() override { release(); }
   KluSolver(const KluSolver&) = delete;
   KluSolver& operator=(const KluSolver&) = delete;

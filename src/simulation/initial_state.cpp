@@ -60,6 +60,51 @@ Placement random_sequential_placement(int count, double box_length, double place
   return result;
 }
 
+int remove_overlaps(std::vector<double>& positions, double box_length, double target_gap,
+                    int max_sweeps) {
+  const geometry::ShearBox box = geometry::ShearBox::lees_edwards(box_length);
+  const double contact = 2.0 + target_gap;
+  // Each violated pair is projected to a slightly larger distance so the sweeps end in a
+  // finite number of steps instead of creeping towards the target.
+  const double aim = contact + 1e-3;
+  const std::size_t n = positions.size() / 3;
+  std::vector<double> shift(positions.size());
+  std::vector<int> violations(n);
+  for (int sweep = 0; sweep < max_sweeps; ++sweep) {
+    const auto pairs = geometry::cell_search_pairs(box, positions, 0.0, contact);
+    std::fill(shift.begin(), shift.end(), 0.0);
+    std::fill(violations.begin(), violations.end(), 0);
+    bool any = false;
+    for (const auto& pr : pairs) {
+      const Vec3 d = box.minimum_image(
+          Vec3(positions[3 * pr.j] - positions[3 * pr.i], positions[3 * pr.j + 1] - positions[3 * pr.i + 1],
+               positions[3 * pr.j + 2] - positions[3 * pr.i + 2]),
+          0.0);
+      const double distance = d.norm();
+      any = true;
+      const Vec3 push = (0.5 * (aim - distance) / distance) * d;
+      ++violations[pr.i];
+      ++violations[pr.j];
+      for (int a = 0; a < 3; ++a) {
+        shift[3 * pr.i + a] -= push[a];
+        shift[3 * pr.j + a] += push[a];
+      }
+    }
+    if (!any) return sweep;
+    // Jacobi projection with averaging over each particle's violated pairs: the plain sum
+    // overshoots for particles with many overlaps and the sweeps oscillate.
+    for (std::size_t i = 0; i < n; ++i) {
+      if (!violations[i]) continue;
+      for (int a = 0; a < 3; ++a) {
+        double& x = positions[3 * i + a];
+        x += shift[3 * i + a] / violations[i];
+        x -= box_length * std::floor(x / box_length);  // stay in the primary cell (strain 0)
+      }
+    }
+  }
+  throw std::runtime_error("overlap removal did not converge in " + std::to_string(max_sweeps) + " sweeps");
+}
+
 std::vector<double> read_positions_csv(const std::string& path) {
   std::ifstream in(path);
   if (!in) throw std::runtime_error(path + ": cannot open file");

@@ -29,6 +29,7 @@ nlohmann::json run_simulation(const io::RunConfig& config, const RunOptions& opt
   // Initial state.
   std::vector<double> initial;
   double placement_radius = 1.0;
+  int overlap_sweeps = 0;
   int particles = config.particles.count;
   double volume_fraction = config.particles.volume_fraction;
   const double box_length = config.particles.box_length;
@@ -40,6 +41,12 @@ nlohmann::json run_simulation(const io::RunConfig& config, const RunOptions& opt
     placement_radius = placement_radius_for(volume_fraction);
     initial = random_sequential_placement(particles, box_length, placement_radius,
                                           config.particles.seed).positions;
+    // Radius restored: remove the overlaps down to the gap at which the Hertz force balances
+    // the unit force, 2(ε − δ) (eq. 2.7).
+    if (placement_radius < 1.0) {
+      const auto& law = config.model.contact;
+      overlap_sweeps = remove_overlaps(initial, box_length, 2.0 * (law.roughness - law.delta));
+    }
   }
 
   const geometry::ShearBox box = geometry::ShearBox::lees_edwards(box_length);
@@ -68,11 +75,10 @@ nlohmann::json run_simulation(const io::RunConfig& config, const RunOptions& opt
   model.initialize_contacts(strain, state.data());
   std::vector<double> angular(3 * static_cast<std::size_t>(particles));
 
-  // Overlaps (h < 0) are expected only in the initial state (reduced-radius placement); the
-  // overlap limit applies once they have all gone.
   const double initial_min_gap = model.minimum_gap(strain, state.data());
-  bool relaxing_overlaps = initial_min_gap < 0.0;
-  double overlaps_removed_at = relaxing_overlaps ? -1.0 : strain;
+  if (initial_min_gap < -config.max_overlap)
+    throw OverlapError("initial state: particles overlap by " + std::to_string(-initial_min_gap) +
+                       ", more than lubrication.max_overlap = " + std::to_string(config.max_overlap));
 
   ProgressReporter progress(options.quiet, (total_steps)*dt);
   double contacts_sum = 0.0;
@@ -105,10 +111,7 @@ nlohmann::json run_simulation(const io::RunConfig& config, const RunOptions& opt
     strain = integrator.step(model, strain, state, strain + dt);
 
     const double gap = model.min_gap();
-    if (relaxing_overlaps && gap >= 0.0) {
-      relaxing_overlaps = false;
-      overlaps_removed_at = strain;
-    } else if (!relaxing_overlaps && gap < -config.max_overlap) {
+    if (gap < -config.max_overlap) {
       throw OverlapError("overlap of depth " + std::to_string(-gap) + " exceeds lubrication.max_overlap = " +
                          std::to_string(config.max_overlap) + " at strain " + std::to_string(strain));
     }
@@ -148,7 +151,7 @@ nlohmann::json run_simulation(const io::RunConfig& config, const RunOptions& opt
       {"neighbour_list_builds", model.neighbour_list().builds()},
       {"placement_radius", placement_radius},
       {"initial_min_gap", initial_min_gap},
-      {"overlaps_removed_at_strain", overlaps_removed_at >= 0 ? nlohmann::json(overlaps_removed_at) : nlohmann::json(nullptr)},
+      {"overlap_removal_sweeps", overlap_sweeps},
       {"min_gap_production", std::isfinite(min_gap_production) ? nlohmann::json(min_gap_production) : nlohmann::json(nullptr)},
       {"wall_seconds", wall},
       {"strain_per_second", simulated / wall},

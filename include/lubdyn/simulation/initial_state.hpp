@@ -19,6 +19,13 @@ struct Placement {
 Placement random_sequential_placement(int count, double box_length, double placement_radius,
                                       std::uint64_t seed, std::int64_t max_attempts = 200000000);
 
+/// Push overlapping spheres apart until every gap is at least `target_gap` (≥ 0): in each
+/// sweep, every pair closer than that moves apart symmetrically along its normal by half the
+/// shortfall (displacements summed per particle). Used after placement at a reduced radius,
+/// when the radius is restored. Returns the number of sweeps; throws after max_sweeps.
+int remove_overlaps(std::vector<double>& positions, double box_length, double target_gap,
+                    int max_sweeps = 100000);
+
 /// Placement radius for volume fraction φ. MODEL.md §7 asks for 0.8 at φ ≥ 0.45; full-radius
 /// random sequential addition jams near φ ≈ 0.38, so lubdyn uses 0.8 from φ = 0.35 up.
 double placement_radius_for(double volume_fraction);

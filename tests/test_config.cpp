@@ -1,0 +1,160 @@
+// Config validation (issue: every bad input names file, key and problem; nothing is written).
+#include <gtest/gtest.h>
+
+#include "cli_helpers.hpp"
+#include "lubdyn/io/config_reader.hpp"
+#include "lubdyn/io/run_config.hpp"
+
+namespace lubdyn {
+namespace {
+
+using nlohmann::json;
+
+json valid_run() {
+  return json::parse(R"({
+    "particles": {"volume_fraction": 0.3, "box_length": 12.0, "seed": 3},
+    "contact": {"roughness": 0.002, "friction": 0.5},
+    "integrator": {"kind": "ab4", "dt": 2e-4},
+    "run": {"strain": 1.0, "sample_interval": 0.1}
+  })");
+}
+
+/// The first error line of parsing `config`, or "" if it is valid.
+std::string first_error(const json& config) {
+  try {
+    io::parse_run_config(config, "cfg.json");
+  } catch (const io::ConfigError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST(Config, ValidConfigResolvesDefaults) {
+  const io::RunConfig c = io::parse_run_config(valid_run(), "cfg.json");
+  EXPECT_EQ(c.particles.count, io::particle_count_for(0.3, 12.0));
+  EXPECT_EQ(c.model.solver.kind, mobility::SolverKind::cholmod);
+  EXPECT_DOUBLE_EQ(c.model.lubrication_cutoff, 0.5);
+  EXPECT_DOUBLE_EQ(c.model.gap_floor, 1e-6);
+  EXPECT_DOUBLE_EQ(c.model.contact.delta, 0.05 * 0.002);
+  EXPECT_DOUBLE_EQ(c.resolved["lubrication"]["gap_floor"].get<double>(), 1e-6);
+  EXPECT_EQ(io::particle_count_for(0.45, 20.0), 859);  // the paper's N
+}
+
+TEST(Config, UnknownKeyIsNamed) {
+  json c = valid_run();
+  c["contact"]["frction"] = 0.5;
+  EXPECT_EQ(first_error(c).rfind("cfg.json: contact.frction: unknown key", 0), 0u) << first_error(c);
+  json d = valid_run();
+  d["contacts"] = json::object();
+  EXPECT_NE(first_error(d).find("contacts: unknown section"), std::string::npos);
+}
+
+TEST(Config, WrongTypeIsNamed) {
+  json c = valid_run();
+  c["contact"]["roughness"] = "0.002";
+  EXPECT_EQ(first_error(c), "cfg.json: contact.roughness: must be a number, got a string");
+  json d = valid_run();
+  d["particles"]["seed"] = 1.5;
+  EXPECT_NE(first_error(d).find("particles.seed: must be an integer"), std::string::npos);
+}
+
+TEST(Config, OutOfRangeValuesAreRefused) {
+  const std::vector<std::pair<std::string, std::pair<std::string, double>>> cases = {
+      {"particles.volume_fraction", {"particles", 0.7}},
+      {"particles.volume_fraction", {"particles", 0.0}},
+      {"contact.roughness", {"contact", 0.0}},
+      {"contact.roughness", {"contact", -1e-3}},
+      {"contact.friction", {"contact", -0.1}},
+      {"integrator.dt", {"integrator", 0.0}},
+      {"integrator.dt", {"integrator", 0.5}},
+      {"run.strain", {"run", -1.0}},
+  };
+  for (const auto& [path, where] : cases) {
+    json c = valid_run();
+    const std::string key = path.substr(path.find('.') + 1);
+    c[where.first][key] = where.second;
+    const std::string e = first_error(c);
+    EXPECT_EQ(e.rfind("cfg.json: " + path + ": must be", 0), 0u) << path << " → " << e;
+  }
+}
+
+TEST(Config, AllProblemsAreListed) {
+  json c = valid_run();
+  c["contact"]["friction"] = -1;
+  c["integrator"]["dtt"] = 1;
+  c["particles"]["volume_fraction"] = 0.9;
+  try {
+    io::parse_run_config(c, "cfg.json");
+    FAIL();
+  } catch (const io::ConfigError& e) {
+    EXPECT_EQ(e.lines().size(), 3u);
+  }
+}
+
+TEST(Config, KeysOfTheOtherIntegratorOrSolverAreRefused) {
+  json c = valid_run();
+  c["integrator"]["rtol"] = 1e-6;
+  EXPECT_NE(first_error(c).find("integrator.rtol: only used with integrator.kind = \"cvode\""), std::string::npos);
+  json d = valid_run();
+  d["solver"] = {{"kind", "cholmod"}, {"tolerance", 1e-8}};
+  EXPECT_NE(first_error(d).find("solver.tolerance: only used with solver.kind = \"cg\""), std::string::npos);
+  json e = valid_run();
+  e["solver"] = {{"kind", "lu"}};
+  EXPECT_NE(first_error(e).find("solver.kind: must be one of"), std::string::npos);
+}
+
+TEST(Config, MissingRequiredKeyAndBothCountAndFraction) {
+  json c = valid_run();
+  c["contact"].erase("roughness");
+  EXPECT_EQ(first_error(c).rfind("cfg.json: contact.roughness: missing required key", 0), 0u);
+  json d = valid_run();
+  d["particles"]["count"] = 100;
+  EXPECT_NE(first_error(d).find("either volume_fraction or count"), std::string::npos);
+}
+
+TEST(Config, MissingAndMalformedFiles) {
+  const auto dir = testing::scratch_directory("config-files");
+  EXPECT_THROW(io::load_run_config((dir / "nope.json").string()), io::ConfigError);
+  testing::write_text(dir / "bad.json", "{\"particles\": ");
+  try {
+    io::load_run_config((dir / "bad.json").string());
+    FAIL();
+  } catch (const io::ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find("bad.json: not valid JSON"), std::string::npos);
+  }
+}
+
+// The CLI: exit status 2, the message first on stderr, and no output directory created.
+TEST(ConfigCli, BadConfigExitsNonZeroAndWritesNothing) {
+  const auto dir = testing::scratch_directory("config-cli");
+  json c = valid_run();
+  c["contact"]["frction"] = 0.5;
+  c["output"] = {{"dir", (dir / "out").string()}};
+  testing::write_text(dir / "c.json", c.dump());
+  const auto r = testing::run_lubdyn("run " + (dir / "c.json").string(), dir);
+  EXPECT_EQ(r.status, 2);
+  EXPECT_EQ(r.err.rfind((dir / "c.json").string() + ": contact.frction: unknown key", 0), 0u) << r.err;
+  EXPECT_FALSE(std::filesystem::exists(dir / "out"));
+
+  const auto missing = testing::run_lubdyn("run " + (dir / "absent.json").string(), dir);
+  EXPECT_EQ(missing.status, 2);
+  EXPECT_NE(missing.err.find("absent.json: cannot open file"), std::string::npos);
+}
+
+TEST(ConfigCli, NonEmptyOutputDirectoryIsRefusedAndKept) {
+  const auto dir = testing::scratch_directory("config-outdir");
+  std::filesystem::create_directories(dir / "out");
+  testing::write_text(dir / "out" / "summary.json", "{\"earlier\": true}");
+  json c = valid_run();
+  c["output"] = {{"dir", (dir / "out").string()}};
+  testing::write_text(dir / "c.json", c.dump());
+  const auto r = testing::run_lubdyn("run " + (dir / "c.json").string(), dir);
+  EXPECT_EQ(r.status, 1);
+  EXPECT_NE(r.err.find("output directory is not empty"), std::string::npos);
+  std::ifstream in(dir / "out" / "summary.json");
+  std::string content((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  EXPECT_EQ(content, "{\"earlier\": true}");
+}
+
+}  // namespace
+}  // namespace lubdyn

@@ -1,0 +1,112 @@
+// Hertz contact and the Cundall–Strack spring (MODEL.md §4).
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "lubdyn/model/suspension_model.hpp"
+#include "lubdyn/physics/contact.hpp"
+#include "test_helpers.hpp"
+
+namespace lubdyn {
+namespace {
+
+using physics::ContactLaw;
+using physics::FrictionRegime;
+
+TEST(Contact, StiffnessesFromDeltaAndM) {
+  const ContactLaw law = ContactLaw::from_parameters(2e-3, 0.5, 0.05, 2.0 / 7.0);
+  EXPECT_DOUBLE_EQ(law.delta, 1e-4);
+  // (2.7): k_n (2δ)^{3/2} = 1; (2.15): k_t = m k_n √(2δ) = m / (2δ).
+  EXPECT_NEAR(law.normal_stiffness * std::pow(2e-4, 1.5), 1.0, 1e-14);
+  EXPECT_NEAR(law.tangential_stiffness, (2.0 / 7.0) / 2e-4, 1e-9);
+}
+
+TEST(Contact, HertzForceLaw) {
+  const ContactLaw law = ContactLaw::from_parameters(2e-3, 0.0, 0.05, 2.0 / 7.0);
+  // Balance point of eq. 2.7: |F| = 1 at h = 2(ε − δ).
+  EXPECT_NEAR(law.hertz_normal_force_magnitude(2 * (2e-3 - 1e-4)), 1.0, 1e-12);
+  EXPECT_EQ(law.hertz_normal_force_magnitude(4.0001e-3), 0.0);
+  EXPECT_EQ(law.hertz_normal_force_magnitude(4e-3), 0.0);
+  // 3/2 power: doubling the compression multiplies the force by 2^{3/2}.
+  const double f1 = law.hertz_normal_force_magnitude(4e-3 - 1e-4);
+  const double f2 = law.hertz_normal_force_magnitude(4e-3 - 2e-4);
+  EXPECT_NEAR(f2 / f1, std::pow(2.0, 1.5), 1e-12);
+  // Direction: on α along −n (pushed away from β).
+  const Vec3 n(0, 1, 0);
+  EXPECT_LT(law.hertz_normal_force_on_alpha(n, 3e-3).y(), 0.0);
+  // Overlap (h < 0) still gives a finite repulsion.
+  EXPECT_TRUE(std::isfinite(law.hertz_normal_force_magnitude(-0.3)));
+}
+
+TEST(Contact, SpringGrowsStaticallyBelowCap) {
+  const ContactLaw law = ContactLaw::from_parameters(2e-3, 0.5, 0.05, 2.0 / 7.0);
+  const Vec3 n(0, 1, 0), du(0.01, 0, 0);
+  const auto u = physics::update_tangential_spring(law, Vec3::Zero(), du, 1.0, 2e-4, n);
+  EXPECT_EQ(u.regime, FrictionRegime::static_);
+  EXPECT_NEAR((u.spring - du * 2e-4).norm(), 0.0, 1e-18);
+}
+
+TEST(Contact, SpringIsCappedAtCoulombLimit) {
+  const ContactLaw law = ContactLaw::from_parameters(2e-3, 0.5, 0.05, 2.0 / 7.0);
+  const Vec3 n(0, 1, 0), du(3.0, 0, 1.0);
+  const double fn = 2.0;
+  const auto u = physics::update_tangential_spring(law, Vec3(1e-3, 0, 0), du, fn, 2e-4, n);
+  EXPECT_EQ(u.regime, FrictionRegime::dynamic);
+  EXPECT_NEAR(law.tangential_stiffness * u.spring.norm(), law.friction * fn, 1e-12);
+  const Vec3 trial = Vec3(1e-3, 0, 0) + du * 2e-4;
+  EXPECT_NEAR(u.spring.normalized().dot(trial.normalized()), 1.0, 1e-12);  // direction kept
+}
+
+TEST(Contact, SpringReorientedIntoNewTangentPlaneKeepingLength) {
+  const ContactLaw law = ContactLaw::from_parameters(2e-3, 0.5, 0.05, 2.0 / 7.0);
+  const Vec3 spring(1e-4, 0, 0);
+  const Vec3 new_normal = Vec3(0.2, 1.0, 0.0).normalized();
+  const auto u = physics::update_tangential_spring(law, spring, Vec3::Zero(), 10.0, 2e-4, new_normal);
+  EXPECT_NEAR(u.spring.norm(), 1e-4, 1e-16);
+  EXPECT_NEAR(u.spring.dot(new_normal), 0.0, 1e-18);
+  // Zero friction: no spring at all.
+  const ContactLaw frictionless = ContactLaw::from_parameters(2e-3, 0.0, 0.05, 2.0 / 7.0);
+  const auto z = physics::update_tangential_spring(frictionless, Vec3::Zero(), Vec3(1, 0, 0), 10.0, 2e-4, new_normal);
+  EXPECT_EQ(z.spring.norm(), 0.0);
+  EXPECT_EQ(z.regime, FrictionRegime::none);
+}
+
+// The model registers a contact at onset with ξ = 0, updates it at step boundaries and
+// forgets it (ξ = 0) when the gap opens beyond 2ε.
+TEST(Contact, ModelResetsSpringAtContactLoss) {
+  auto params = testing::paper_parameters(2e-3, 0.5);
+  model::SuspensionModel m(geometry::ShearBox::unbounded(), 2, params);
+  const Vec3 n = Vec3(-1.0, 1.0, 0.0).normalized();  // compressional quadrant
+  double x[6];
+  auto place = [&](double h) {
+    const Vec3 rb = (2.0 + h) * n;
+    x[0] = x[1] = x[2] = 0.0;
+    x[3] = rb.x();
+    x[4] = rb.y();
+    x[5] = rb.z();
+  };
+  double v[6];
+  place(5e-3);
+  m.initialize_contacts(0.0, x);
+  EXPECT_TRUE(m.contacts().empty());
+  m.begin_step(0.0, x, v);
+  place(3.5e-3);
+  m.end_step(0.0, 2e-4, x);  // onset
+  ASSERT_EQ(m.contacts().size(), 1u);
+  EXPECT_EQ(m.contacts().begin()->second.spring.norm(), 0.0);
+  m.begin_step(2e-4, x, v);
+  m.end_step(2e-4, 4e-4, x);  // persisting: spring grows with ΔU_t Δγ
+  ASSERT_EQ(m.contacts().size(), 1u);
+  const Vec3 xi = m.contacts().begin()->second.spring;
+  EXPECT_GT(xi.norm(), 0.0);
+  EXPECT_NEAR(xi.dot(n), 0.0, 1e-15);
+  m.begin_step(4e-4, x, v);
+  place(4.5e-3);
+  m.end_step(4e-4, 6e-4, x);  // loss
+  EXPECT_TRUE(m.contacts().empty());
+  EXPECT_EQ(m.counters().contact_onsets, 1);
+  EXPECT_EQ(m.counters().contact_losses, 1);
+}
+
+}  // namespace
+}  // namespace lubdyn

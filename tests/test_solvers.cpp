@@ -1,0 +1,59 @@
+// The three mobility back-ends solve the same many-body system to the same answer.
+#include <gtest/gtest.h>
+
+#include "lubdyn/model/suspension_model.hpp"
+#include "lubdyn/simulation/initial_state.hpp"
+#include "test_helpers.hpp"
+
+namespace lubdyn {
+namespace {
+
+Eigen::VectorXd disturbance_with(mobility::SolverOptions solver, const std::vector<double>& x,
+                                 double l, double strain) {
+  auto params = testing::paper_parameters(2e-3, 0.5);
+  params.solver = solver;
+  const int n = static_cast<int>(x.size() / 3);
+  model::SuspensionModel m(geometry::ShearBox::lees_edwards(l), n, params);
+  std::vector<double> v(x.size());
+  m.initialize_contacts(strain, x.data());
+  m.velocities(strain, x.data(), v.data());
+  return m.disturbance();
+}
+
+// φ = 0.4 in a box of 10 (N = 95) after overlap removal: many lubricated pairs, some in
+// contact (Hertz), gaps down to 2(ε − δ) and one pair pushed to h = 1e-5 to stress the
+// conditioning. CG is run to a relative residual of 1e-13; with a condition number below
+// ~1e4 here the solution error is then below ~1e-9 relative, the tolerance used. The direct
+// solvers agree to rounding × condition number, far inside it.
+TEST(Solvers, CholmodKluAndCgAgreeOnManyBodySystem) {
+  const double l = 10.0;
+  auto x = simulation::random_sequential_placement(95, l, 0.8, 7).positions;
+  simulation::remove_overlaps(x, l, 2 * (2e-3 - 1e-4));
+  // Bring particle 1 to h = 1e-5 from particle 0 along their current direction.
+  const Vec3 r0(x[0], x[1], x[2]), r1(x[3], x[4], x[5]);
+  const Vec3 d = geometry::ShearBox::lees_edwards(l).minimum_image(r1 - r0, 0.3);
+  const Vec3 moved = r0 + (2.0 + 1e-5) * d.normalized();
+  for (int a = 0; a < 3; ++a) x[3 + a] = moved[a];
+
+  mobility::SolverOptions cholmod{mobility::SolverKind::cholmod, 0, 0};
+  mobility::SolverOptions klu{mobility::SolverKind::klu, 0, 0};
+  mobility::SolverOptions cg{mobility::SolverKind::cg, 1e-13, 100000};
+  const Eigen::VectorXd a = disturbance_with(cholmod, x, l, 0.3);
+  const Eigen::VectorXd b = disturbance_with(klu, x, l, 0.3);
+  const Eigen::VectorXd c = disturbance_with(cg, x, l, 0.3);
+  const double scale = a.cwiseAbs().maxCoeff();
+  ASSERT_GT(scale, 0.0);
+  EXPECT_LE((a - b).cwiseAbs().maxCoeff(), 1e-10 * scale);
+  EXPECT_LE((a - c).cwiseAbs().maxCoeff(), 1e-9 * scale);
+}
+
+TEST(Solvers, CgReportsNonConvergence) {
+  const double l = 10.0;
+  auto x = simulation::random_sequential_placement(95, l, 0.8, 7).positions;
+  simulation::remove_overlaps(x, l, 2 * (2e-3 - 1e-4));
+  mobility::SolverOptions cg{mobility::SolverKind::cg, 1e-14, 2};
+  EXPECT_THROW(disturbance_with(cg, x, l, 0.0), mobility::SolveError);
+}
+
+}  // namespace
+}  // namespace lubdyn
