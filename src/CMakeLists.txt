@@ -15,12 +15,14 @@ add_library(lubdyn_core
   mobility/threading.cpp
   model/suspension_model.cpp
   integrators/adams_bashforth4.cpp
+  integrators/cvode_adams.cpp
   io/config_reader.cpp
   io/run_config.cpp
   io/output_files.cpp
   io/h5md_writer.cpp
   simulation/initial_state.cpp
   simulation/progress.cpp
+  simulation/integrator_factory.cpp
   simulation/run_driver.cpp
   simulation/pair_driver.cpp
 )

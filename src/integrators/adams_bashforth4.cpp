@@ -26,6 +26,7 @@ double AdamsBashforth4::step(DynamicsModel& model, double strain, StateVector& s
   std::rotate(history_.rbegin(), history_.rbegin() + 1, history_.rend());
   model.begin_step(strain, state.data(), history_[0]->data());
   ++stats_.rhs_evaluations;
+  notify_step_start(strain, state.data(), history_[0]->data());
   if (history_length_ < 4) ++history_length_;
 
   if (history_length_ < 4) {

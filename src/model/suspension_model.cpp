@@ -109,6 +109,7 @@ void SuspensionModel::velocities(double strain, const double* x, double* dxdt) {
 
 void SuspensionModel::begin_step(double strain, const double* x, double* dxdt) {
   evaluate(strain, x, dxdt);
+  sync_event_slots();
   const auto& law = parameters_.contact;
   for (auto& [key, c] : contacts_) {
     const PairGeometry g = pair_geometry(c.i, c.j, x, strain);
@@ -143,6 +144,96 @@ void SuspensionModel::end_step(double strain_old, double strain_new, const doubl
   }
   // Onset (step 1): new contacts start with ξ = 0.
   counters_.contact_onsets += register_new_contacts(strain_new, x_new);
+  sync_event_slots();
+}
+
+void SuspensionModel::sync_event_slots() {
+  if (slots_synced_for_build_ == neighbours_.builds()) return;
+  slots_synced_for_build_ = neighbours_.builds();
+  const auto& pairs = neighbours_.pairs();
+  std::unordered_map<std::uint64_t, int> kept;
+  kept.reserve(pairs.size());
+  for (const auto& pr : pairs) {
+    const std::uint64_t key = geometry::pair_key(pr.i, pr.j);
+    const auto it = slot_of_pair_.find(key);
+    if (it != slot_of_pair_.end()) kept.emplace(key, it->second);
+  }
+  std::vector<int> free_slots;
+  for (std::size_t s = 0; s < slot_pair_.size(); ++s)
+    if (slot_pair_[s] == kFreeSlot || !kept.count(slot_pair_[s])) {
+      slot_pair_[s] = kFreeSlot;
+      free_slots.push_back(static_cast<int>(s));
+    }
+  std::size_t next_free = 0;
+  bool grew = false;
+  for (const auto& pr : pairs) {
+    const std::uint64_t key = geometry::pair_key(pr.i, pr.j);
+    if (kept.count(key)) continue;
+    int slot;
+    if (next_free < free_slots.size()) {
+      slot = free_slots[next_free++];
+    } else {
+      slot = static_cast<int>(slot_pair_.size());
+      slot_pair_.push_back(kFreeSlot);
+      grew = true;
+    }
+    slot_pair_[static_cast<std::size_t>(slot)] = key;
+    kept.emplace(key, slot);
+  }
+  slot_of_pair_ = std::move(kept);
+  if (grew && slot_pair_.size() > published_slots_) {
+    // Grow with headroom so that re-initialisations for new root counts stay rare.
+    slot_pair_.resize(slot_pair_.size() + slot_pair_.size() / 4 + 8, kFreeSlot);
+    layout_changed_ = true;
+  }
+}
+
+int SuspensionModel::event_count() {
+  sync_event_slots();
+  published_slots_ = slot_pair_.size();
+  layout_changed_ = false;
+  return 2 * static_cast<int>(published_slots_);
+}
+
+bool SuspensionModel::event_layout_changed() { return layout_changed_; }
+
+void SuspensionModel::event_functions(double strain, const double* x, double* g) {
+  const double contact_gap = parameters_.contact.contact_gap();
+  for (std::size_t s = 0; s < published_slots_; ++s) {
+    const std::uint64_t key = s < slot_pair_.size() ? slot_pair_[s] : kFreeSlot;
+    if (key == kFreeSlot) {
+      g[2 * s] = g[2 * s + 1] = 1.0;
+      continue;
+    }
+    const int i = static_cast<int>(key >> 32), j = static_cast<int>(key & 0xffffffffu);
+    const double h = pair_geometry(i, j, x, strain).gap;
+    g[2 * s] = h - contact_gap;
+    g[2 * s + 1] = h - parameters_.lubrication_cutoff;
+  }
+}
+
+bool SuspensionModel::handle_events(double /*strain*/, const double* /*x*/, std::span<const int> found) {
+  bool jump = false;
+  for (std::size_t s = 0; s < published_slots_ && 2 * s + 1 < found.size(); ++s) {
+    const std::uint64_t key = slot_pair_[s];
+    if (key == kFreeSlot) continue;
+    if (found[2 * s] < 0 && !contacts_.count(key)) {  // h falling through 2ε: onset, ξ = 0
+      Contact c;
+      c.i = static_cast<int>(key >> 32);
+      c.j = static_cast<int>(key & 0xffffffffu);
+      contacts_.emplace(key, c);
+      ++counters_.contact_onsets;
+    } else if (found[2 * s] > 0 && contacts_.erase(key)) {  // rising: loss, spring forgotten
+      ++counters_.contact_losses;
+    }
+    // Contact events need no restart: the Hertz force and the capped spring force both
+    // vanish at h = 2ε. The lubrication cutoff does: R jumps from its value at h_c to 0.
+    if (found[2 * s + 1] != 0) {
+      jump = true;
+      ++counters_.cutoff_crossings;
+    }
+  }
+  return jump;
 }
 
 int SuspensionModel::register_new_contacts(double strain, const double* x) {

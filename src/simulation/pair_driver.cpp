@@ -6,7 +6,7 @@
 #include <fstream>
 #include <numbers>
 
-#include "lubdyn/integrators/adams_bashforth4.hpp"
+#include "lubdyn/simulation/integrator_factory.hpp"
 #include "lubdyn/io/output_files.hpp"
 #include "lubdyn/model/suspension_model.hpp"
 #include "lubdyn/version.hpp"
@@ -54,7 +54,7 @@ PairRow make_row(const model::SuspensionModel& model, double strain, const doubl
   return row;
 }
 
-/// Strain at which the linear interpolant of a quantity between two steps crosses `level`.
+/// s at which the linear interpolant of q between (s0, q0) and (s1, q1) reaches `level`.
 double crossing(double s0, double q0, double s1, double q1, double level) {
   return q1 == q0 ? s1 : s0 + (s1 - s0) * (level - q0) / (q1 - q0);
 }
@@ -79,20 +79,15 @@ void write_csv(const std::string& path, const std::vector<PairRow>& rows) {
 
 PairResult run_pair(const io::PairConfig& config, const PairOptions& options) {
   const auto wall_start = std::chrono::steady_clock::now();
-  if (config.integrator.kind != io::IntegratorKind::ab4)
-    throw std::runtime_error(config.file + ": integrator.kind: \"cvode\" is not available for "
-                                           "lubdyn pair in this version");
   model::SuspensionModel model(geometry::ShearBox::unbounded(), 2, config.model);
   integrators::SundialsContext context;
-  integrators::StateVector state(6, context), velocity(6, context);
+  integrators::StateVector state(6, context);
   const auto& s = config.initial_separation;
   // Centred on the origin, where U∞ = 0, so the pair's centre stays put.
   for (int a = 0; a < 3; ++a) {
     state.data()[a] = -0.5 * s[a];
     state.data()[3 + a] = 0.5 * s[a];
   }
-  const double dt = config.integrator.dt;
-  integrators::AdamsBashforth4 integrator(dt, 6, context);
   const auto& law = config.model.contact;
   const double contact_gap = law.contact_gap();
   const double x_start = s[0];
@@ -100,6 +95,8 @@ PairResult run_pair(const io::PairConfig& config, const PairOptions& options) {
   PairResult result;
   double strain = 0.0;
   model.initialize_contacts(strain, state.data());
+  auto integrator = make_integrator(config.integrator, model, state, strain, context);
+  const double final_target = reachable_target(config.integrator, 0.0, config.max_strain);
   const double output_interval = config.output_interval;
   double next_output = 0.0;
   double h_min = std::numeric_limits<double>::infinity();
@@ -109,37 +106,44 @@ PairResult run_pair(const io::PairConfig& config, const PairOptions& options) {
   bool have_previous = false;
   std::string stopped_by = "max_strain";
 
-  for (;;) {
-    model.begin_step(strain, state.data(), velocity.data());
-    PairRow row = make_row(model, strain, state.data(), velocity.data());
+  bool stop = false;
+  // Rows are taken at the start of each step, where the model has just solved for the
+  // velocities of the accepted state (no extra solve).
+  integrator->set_step_observer([&](double at, const double* x, const double* v) {
+    PairRow row = make_row(model, at, x, v);
     h_min = std::min(h_min, row.h);
     bool event = false;
     if (have_previous) {
       if (previous.h > contact_gap && row.h <= contact_gap) {
-        const double at = crossing(previous.strain, previous.h, row.strain, row.h, contact_gap);
+        const double when = crossing(previous.strain, previous.h, row.strain, row.h, contact_gap);
         if (onset.is_null()) {
-          onset = at;
-          theta_onset = crossing(previous.h, previous.theta_deg, row.h, row.theta_deg, contact_gap);
+          onset = when;
+          theta_onset = crossing(previous.theta_deg, previous.h, row.theta_deg, row.h, contact_gap);
         }
         ++contact_episodes;
         event = true;
       } else if (previous.h <= contact_gap && row.h > contact_gap) {
         loss = crossing(previous.strain, previous.h, row.strain, row.h, contact_gap);
-        theta_loss = crossing(previous.h, previous.theta_deg, row.h, row.theta_deg, contact_gap);
+        theta_loss = crossing(previous.theta_deg, previous.h, row.theta_deg, row.h, contact_gap);
         event = true;
       }
     }
     const bool passed = row.x / x_start <= -1.0;
-    const bool out_of_strain = strain + dt > config.max_strain + 1e-12;
     if (passed) stopped_by = "passed";
-    if (event || strain >= next_output - 1e-12 || passed || out_of_strain) {
+    if (event || at >= next_output - 1e-12 || passed) {
       result.rows.push_back(row);
-      while (next_output <= strain + 1e-12) next_output += output_interval;
+      while (next_output <= at + 1e-12) next_output += output_interval;
     }
     previous = row;
     have_previous = true;
-    if (passed || out_of_strain) break;
-    strain = integrator.step(model, strain, state, strain + dt);
+    stop = passed;
+  });
+  while (!stop && strain < final_target - 1e-12)
+    strain = integrator->step(model, strain, state, final_target);
+  if (!stop) {  // max_strain reached: the final row at the last state
+    double v[6];
+    model.begin_step(strain, state.data(), v);
+    result.rows.push_back(make_row(model, strain, state.data(), v));
   }
 
   const PairRow& last = result.rows.back();
@@ -164,10 +168,11 @@ PairResult run_pair(const io::PairConfig& config, const PairOptions& options) {
       {"friction", law.friction},
       {"normal_stiffness", law.normal_stiffness},
       {"tangential_stiffness", law.tangential_stiffness},
-      {"integrator", integrator.name()},
-      {"dt", dt},
-      {"steps", integrator.stats().steps},
-      {"mobility_solves", integrator.stats().rhs_evaluations},
+      {"integrator", integrator->name()},
+      {"integrator_statistics", integrator_statistics(*integrator)},
+      {"integrator_config", config.resolved.at("integrator")},
+      {"steps", integrator->stats().steps},
+      {"mobility_solves", model.counters().mobility_solves},
       {"gap_floor_uses", model.counters().gap_floor_uses},
       {"wall_seconds", wall},
   };

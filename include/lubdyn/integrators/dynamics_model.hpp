@@ -4,6 +4,7 @@
 // The state is a flat array (a SUNDIALS serial N_Vector's data): here the unwrapped particle
 // positions, 3 per particle. Strain plays the role of time (MODEL.md §1).
 #include <cstddef>
+#include <span>
 
 namespace lubdyn::integrators {
 
@@ -23,6 +24,21 @@ class DynamicsModel {
   /// The step from strain_old to strain_new has been accepted with state x_new: update the
   /// friction springs with Δγ = strain_new − strain_old and register contact onset and loss.
   virtual void end_step(double strain_old, double strain_new, const double* x_new) = 0;
+
+  // --- Events, for integrators that locate them (CVODE root finding). ---------------------
+  /// Number of event functions; calling it makes the current layout the one in use. It stays
+  /// valid until event_layout_changed() returns true.
+  virtual int event_count() { return 0; }
+  /// Event functions at (strain, x): a sign change marks an event (e.g. h − 2ε of a pair).
+  virtual void event_functions(double /*strain*/, const double* /*x*/, double* /*g*/) {}
+  /// True when the layout grew since the last event_count() call (then call it again).
+  virtual bool event_layout_changed() { return false; }
+  /// The integrator stopped at events `found` (CVODE's rootsfound: +1 rising, −1 falling, 0
+  /// none) after end_step() at that strain. Returns true if the right-hand side jumps there,
+  /// so that the integrator must re-initialise its history.
+  virtual bool handle_events(double /*strain*/, const double* /*x*/, std::span<const int> /*found*/) {
+    return false;
+  }
 };
 
 }  // namespace lubdyn::integrators

@@ -1,6 +1,7 @@
 #pragma once
 // Integrators advance the state of a DynamicsModel in strain; they know nothing else of it.
 #include <cstdint>
+#include <functional>
 #include <string>
 
 #include "lubdyn/integrators/dynamics_model.hpp"
@@ -15,7 +16,13 @@ struct IntegratorStats {
 
 class Integrator {
  public:
+  /// Called at the start of every step with the accepted state and its velocities, after the
+  /// model's begin_step() — the point where output rows and frames are taken without an
+  /// extra mobility solve.
+  using StepObserver = std::function<void(double strain, const double* x, const double* dxdt)>;
+
   virtual ~Integrator() = default;
+  void set_step_observer(StepObserver observer) { observer_ = std::move(observer); }
   /// Take one step from `strain` (never past `target`); returns the new strain. `state` is
   /// updated in place and end_step() has been called on the model when this returns.
   virtual double step(DynamicsModel& model, double strain, StateVector& state, double target) = 0;
@@ -23,6 +30,14 @@ class Integrator {
   virtual const StateVector& last_velocities() const = 0;
   virtual IntegratorStats stats() const = 0;
   virtual std::string name() const = 0;
+
+ protected:
+  void notify_step_start(double strain, const double* x, const double* dxdt) const {
+    if (observer_) observer_(strain, x, dxdt);
+  }
+
+ private:
+  StepObserver observer_;
 };
 
 }  // namespace lubdyn::integrators

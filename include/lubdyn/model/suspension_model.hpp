@@ -47,6 +47,7 @@ struct ModelCounters {
   std::int64_t cg_iterations = 0;
   std::int64_t contact_onsets = 0;
   std::int64_t contact_losses = 0;
+  std::int64_t cutoff_crossings = 0;  // located by events (CVODE)
 };
 
 /// NaN/Inf in the state or the solution: the run cannot go on.
@@ -63,6 +64,14 @@ class SuspensionModel final : public integrators::DynamicsModel {
   void velocities(double strain, const double* x, double* dxdt) override;
   void begin_step(double strain, const double* x, double* dxdt) override;
   void end_step(double strain_old, double strain_new, const double* x_new) override;
+
+  /// Events for CVODE: two per neighbour-list pair, h − 2ε (contact onset/loss) and h − h_c
+  /// (the lubrication cutoff, where the resistance matrix jumps). Pairs keep their slot while
+  /// they stay listed; free slots read +1, so (re)assigning a slot never fakes a sign change.
+  int event_count() override;
+  void event_functions(double strain, const double* x, double* g) override;
+  bool event_layout_changed() override;
+  bool handle_events(double strain, const double* x, std::span<const int> found) override;
 
   /// Register every pair in contact at (strain, x) with a zero spring (start of a run).
   void initialize_contacts(double strain, const double* x);
@@ -97,6 +106,8 @@ class SuspensionModel final : public integrators::DynamicsModel {
   void evaluate(double strain, const double* x, double* dxdt);
   /// Add every listed pair with h ≤ 2ε that is not yet a contact, with ξ = 0. Returns how many.
   int register_new_contacts(double strain, const double* x);
+  /// Give every listed pair an event slot (at step boundaries only).
+  void sync_event_slots();
 
   geometry::ShearBox box_;
   int particles_;
@@ -110,6 +121,12 @@ class SuspensionModel final : public integrators::DynamicsModel {
   std::unordered_map<std::uint64_t, Contact> contacts_;
   double min_gap_ = 0.0;
   ModelCounters counters_;
+  static constexpr std::uint64_t kFreeSlot = ~std::uint64_t{0};
+  std::vector<std::uint64_t> slot_pair_;                 // pair key per slot, or kFreeSlot
+  std::unordered_map<std::uint64_t, int> slot_of_pair_;
+  std::int64_t slots_synced_for_build_ = -1;
+  std::size_t published_slots_ = 0;  // slots the integrator knows about
+  bool layout_changed_ = false;
 };
 
 }  // namespace lubdyn::model

@@ -1,0 +1,163 @@
+#include "lubdyn/integrators/cvode_adams.hpp"
+
+#include <cvode/cvode.h>
+#include <sunnonlinsol/sunnonlinsol_fixedpoint.h>
+
+#include <cmath>
+#include <stdexcept>
+#include <string>
+
+namespace lubdyn::integrators {
+
+// C callbacks: never let a C++ exception cross CVODE; keep it and report failure instead.
+struct CvodeCallbacks {
+  static int rhs(realtype t, N_Vector y, N_Vector ydot, void* data) {
+    auto* self = static_cast<CvodeAdams*>(data);
+    try {
+      self->model_->velocities(t, N_VGetArrayPointer_Serial(y), N_VGetArrayPointer_Serial(ydot));
+      return 0;
+    } catch (...) {
+      self->callback_error_ = std::current_exception();
+      return -1;  // unrecoverable
+    }
+  }
+  static int roots(realtype t, N_Vector y, realtype* g, void* data) {
+    auto* self = static_cast<CvodeAdams*>(data);
+    try {
+      self->model_->event_functions(t, N_VGetArrayPointer_Serial(y), g);
+      return 0;
+    } catch (...) {
+      self->callback_error_ = std::current_exception();
+      return -1;
+    }
+  }
+  // Error weights 1/(rtol·a + atol) with a = 1 (the particle radius): positions are
+  // unwrapped and grow without bound in x under shear, so a tolerance relative to |x|
+  // would loosen as the run goes on. What must be resolved is motion on the particle scale.
+  static int error_weights(N_Vector y, N_Vector ewt, void* data) {
+    auto* self = static_cast<CvodeAdams*>(data);
+    (void)y;
+    N_VConst(1.0 / (self->options_.rtol + self->options_.atol), ewt);
+    return 0;
+  }
+};
+
+CvodeAdams::CvodeAdams(DynamicsModel& model, const StateVector& initial, double initial_strain,
+                       const CvodeOptions& options, const SundialsContext& context)
+    : model_(&model), options_(options), velocities_(initial.size(), context) {
+  memory_ = CVodeCreate(CV_ADAMS, context.get());
+  if (!memory_) throw std::runtime_error("CVodeCreate failed");
+  check(CVodeInit(memory_, CvodeCallbacks::rhs, initial_strain, initial.get()), "CVodeInit");
+  check(CVodeSetUserData(memory_, this), "CVodeSetUserData");
+  check(CVodeWFtolerances(memory_, CvodeCallbacks::error_weights), "CVodeWFtolerances");
+  nonlinear_solver_ = SUNNonlinSol_FixedPoint(initial.get(), 0, context.get());
+  if (!nonlinear_solver_) throw std::runtime_error("SUNNonlinSol_FixedPoint failed");
+  check(CVodeSetNonlinearSolver(memory_, nonlinear_solver_), "CVodeSetNonlinearSolver");
+  check(CVodeSetMaxOrd(memory_, options.max_order), "CVodeSetMaxOrd");
+  if (options.max_step > 0.0) check(CVodeSetMaxStep(memory_, options.max_step), "CVodeSetMaxStep");
+  check(CVodeSetMaxNumSteps(memory_, 100000), "CVodeSetMaxNumSteps");
+  set_root_functions();
+}
+
+CvodeAdams::~CvodeAdams() {
+  CVodeFree(&memory_);
+  if (nonlinear_solver_) SUNNonlinSolFree(nonlinear_solver_);  // after CVodeFree (NOTES.md)
+}
+
+void CvodeAdams::check(int flag, const char* what) const {
+  if (flag >= 0) return;
+  if (callback_error_) std::rethrow_exception(callback_error_);
+  throw std::runtime_error(std::string("CVODE: ") + what + " failed: " + CVodeGetReturnFlagName(flag));
+}
+
+void CvodeAdams::set_root_functions() {
+  root_count_ = model_->event_count();
+  roots_found_.assign(static_cast<std::size_t>(root_count_), 0);
+  check(CVodeRootInit(memory_, root_count_, root_count_ > 0 ? CvodeCallbacks::roots : nullptr),
+        "CVodeRootInit");
+  if (root_count_ > 0) check(CVodeSetNoInactiveRootWarn(memory_), "CVodeSetNoInactiveRootWarn");
+}
+
+void CvodeAdams::harvest_counters() {
+  long steps = 0, rhs = 0, etf = 0, ncf = 0, ge = 0;
+  CVodeGetNumSteps(memory_, &steps);
+  CVodeGetNumRhsEvals(memory_, &rhs);
+  CVodeGetNumErrTestFails(memory_, &etf);
+  CVodeGetNumNonlinSolvConvFails(memory_, &ncf);
+  CVodeGetNumGEvals(memory_, &ge);
+  since_init_.steps = steps;
+  since_init_.rhs_evaluations = rhs;
+  since_init_.error_test_failures = etf;
+  since_init_.convergence_failures = ncf;
+  since_init_.root_evaluations = ge;
+}
+
+void CvodeAdams::reinitialize(double strain, const StateVector& state) {
+  // CVodeReInit zeroes CVODE's counters: bank them first (NOTES.md).
+  harvest_counters();
+  totals_.steps += since_init_.steps;
+  totals_.rhs_evaluations += since_init_.rhs_evaluations;
+  totals_.error_test_failures += since_init_.error_test_failures;
+  totals_.convergence_failures += since_init_.convergence_failures;
+  totals_.root_evaluations += since_init_.root_evaluations;
+  since_init_ = {};
+  check(CVodeReInit(memory_, strain, state.get()), "CVodeReInit");
+  ++totals_.reinitializations;
+}
+
+double CvodeAdams::step(DynamicsModel& model, double strain, StateVector& state, double target) {
+  model_ = &model;
+  if (!(target > strain)) throw std::logic_error("CVODE: target strain must lie ahead");
+  model.begin_step(strain, state.data(), velocities_.data());
+  ++totals_.step_start_evaluations;
+  notify_step_start(strain, state.data(), velocities_.data());
+
+  check(CVodeSetStopTime(memory_, target), "CVodeSetStopTime");
+  realtype reached = strain;
+  const int flag = CVode(memory_, target, state.get(), &reached, CV_ONE_STEP);
+  check(flag, "CVode");
+  model.end_step(strain, reached, state.data());
+
+  bool restart = false;
+  if (flag == CV_ROOT_RETURN) {
+    ++totals_.events;
+    check(CVodeGetRootInfo(memory_, roots_found_.data()), "CVodeGetRootInfo");
+    restart = model.handle_events(reached, state.data(), roots_found_);
+  }
+  if (model.event_layout_changed()) {
+    set_root_functions();
+    restart = true;  // a new root count needs a re-initialisation (NOTES.md: spurious roots)
+  }
+  if (restart) reinitialize(reached, state);
+  return reached;
+}
+
+CvodeStats CvodeAdams::cvode_stats() const {
+  const_cast<CvodeAdams*>(this)->harvest_counters();
+  CvodeStats s = totals_;
+  s.steps += since_init_.steps;
+  s.rhs_evaluations += since_init_.rhs_evaluations;
+  s.error_test_failures += since_init_.error_test_failures;
+  s.convergence_failures += since_init_.convergence_failures;
+  s.root_evaluations += since_init_.root_evaluations;
+  return s;
+}
+
+IntegratorStats CvodeAdams::stats() const {
+  const CvodeStats s = cvode_stats();
+  return {s.steps, s.rhs_evaluations + s.step_start_evaluations};
+}
+
+double CvodeAdams::last_step_size() const {
+  realtype h = 0;
+  CVodeGetLastStep(memory_, &h);
+  return h;
+}
+
+int CvodeAdams::last_order() const {
+  int q = 0;
+  CVodeGetLastOrder(memory_, &q);
+  return q;
+}
+
+}  // namespace lubdyn::integrators
