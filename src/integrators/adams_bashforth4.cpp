@@ -1,6 +1,7 @@
 #include "lubdyn/integrators/adams_bashforth4.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <stdexcept>
 
 namespace lubdyn::integrators {
@@ -18,7 +19,7 @@ double AdamsBashforth4::step(DynamicsModel& model, double strain, StateVector& s
                              double target) {
   // A fixed-step method cannot shorten a step without corrupting its history: the caller
   // schedules output and run length in whole steps.
-  if (strain + dt_ > target + 1e-9 * dt_)
+  if (strain + dt_ > target + 1e-6 * dt_)  // slack for rounding accumulated over many steps
     throw std::logic_error("AB4: step would pass the target strain");
 
   // Shift the history and evaluate f_n at the accepted state (this also records the start-of-
@@ -40,7 +41,11 @@ double AdamsBashforth4::step(DynamicsModel& model, double strain, StateVector& s
     if (N_VLinearCombination(5, weights, vectors, state.get()) != 0)
       throw std::runtime_error("N_VLinearCombination failed");
   }
-  const double new_strain = strain + dt_;
+  // Strain as origin + n·Δγ, not a running sum, so that long runs land on their output
+  // strains exactly (a sum of 10⁶ steps drifts by ~1e-10).
+  if (stats_.steps == 0 || std::abs(strain - (origin_ + stats_.steps * dt_)) > 1e-6 * dt_)
+    origin_ = strain - stats_.steps * dt_;
+  const double new_strain = origin_ + (stats_.steps + 1) * dt_;
   model.end_step(strain, new_strain, state.data());
   ++stats_.steps;
   return new_strain;

@@ -43,15 +43,21 @@ void read_common(ConfigReader& r, CommonConfig& c, const std::string& default_ou
   const std::string integrator = r.choice("integrator", "kind", "ab4", {"ab4", "cvode"});
   if (integrator == "cvode") {
     c.integrator.kind = IntegratorKind::cvode;
-    c.integrator.rtol = r.number("integrator", "rtol", 1e-7, Range::open(0.0, 1.0));
+    c.integrator.rtol = r.number("integrator", "rtol", 1e-8, Range::open(0.0, 1.0));
     c.integrator.atol = r.number("integrator", "atol", 1e-9, Range::open(0.0, 1.0));
     c.integrator.max_order = static_cast<int>(r.integer("integrator", "max_order", 12, Range::closed(1, 12)));
     c.integrator.max_step = r.number("integrator", "max_step", 0.0, Range::non_negative());
+    const std::string events =
+        r.choice("integrator", "events", "contacts_and_cutoff", {"contacts_and_cutoff", "contacts", "none"});
+    c.model.events = events == "contacts"   ? model::EventSet::contacts
+                     : events == "none"     ? model::EventSet::none
+                                            : model::EventSet::contacts_and_cutoff;
     r.reject_if_present("integrator", "dt", "only used with integrator.kind = \"ab4\"");
   } else {
     c.integrator.kind = IntegratorKind::ab4;
     c.integrator.dt = r.number("integrator", "dt", 2e-4, {0.0, 0.1, false, true});
-    for (const char* k : {"rtol", "atol", "max_order", "max_step"})
+    c.model.events = model::EventSet::none;
+    for (const char* k : {"rtol", "atol", "max_order", "max_step", "events"})
       r.reject_if_present("integrator", k, "only used with integrator.kind = \"cvode\"");
   }
 

@@ -192,43 +192,56 @@ int SuspensionModel::event_count() {
   sync_event_slots();
   published_slots_ = slot_pair_.size();
   layout_changed_ = false;
-  return 2 * static_cast<int>(published_slots_);
+  return events_per_slot() * static_cast<int>(published_slots_);
+}
+
+int SuspensionModel::events_per_slot() const {
+  switch (parameters_.events) {
+    case EventSet::contacts_and_cutoff: return 2;
+    case EventSet::contacts: return 1;
+    case EventSet::none: break;
+  }
+  return 0;
 }
 
 bool SuspensionModel::event_layout_changed() { return layout_changed_; }
 
 void SuspensionModel::event_functions(double strain, const double* x, double* g) {
+  const int per_slot = events_per_slot();
   const double contact_gap = parameters_.contact.contact_gap();
   for (std::size_t s = 0; s < published_slots_; ++s) {
+    double* gs = g + per_slot * s;
     const std::uint64_t key = s < slot_pair_.size() ? slot_pair_[s] : kFreeSlot;
     if (key == kFreeSlot) {
-      g[2 * s] = g[2 * s + 1] = 1.0;
+      for (int k = 0; k < per_slot; ++k) gs[k] = 1.0;
       continue;
     }
     const int i = static_cast<int>(key >> 32), j = static_cast<int>(key & 0xffffffffu);
     const double h = pair_geometry(i, j, x, strain).gap;
-    g[2 * s] = h - contact_gap;
-    g[2 * s + 1] = h - parameters_.lubrication_cutoff;
+    gs[0] = h - contact_gap;
+    if (per_slot == 2) gs[1] = h - parameters_.lubrication_cutoff;
   }
 }
 
 bool SuspensionModel::handle_events(double /*strain*/, const double* /*x*/, std::span<const int> found) {
+  const int per_slot = events_per_slot();
   bool jump = false;
-  for (std::size_t s = 0; s < published_slots_ && 2 * s + 1 < found.size(); ++s) {
+  for (std::size_t s = 0; s < published_slots_ && per_slot * (s + 1) <= found.size(); ++s) {
     const std::uint64_t key = slot_pair_[s];
     if (key == kFreeSlot) continue;
-    if (found[2 * s] < 0 && !contacts_.count(key)) {  // h falling through 2ε: onset, ξ = 0
+    const int contact_root = found[per_slot * s];
+    if (contact_root < 0 && !contacts_.count(key)) {  // h falling through 2ε: onset, ξ = 0
       Contact c;
       c.i = static_cast<int>(key >> 32);
       c.j = static_cast<int>(key & 0xffffffffu);
       contacts_.emplace(key, c);
       ++counters_.contact_onsets;
-    } else if (found[2 * s] > 0 && contacts_.erase(key)) {  // rising: loss, spring forgotten
+    } else if (contact_root > 0 && contacts_.erase(key)) {  // rising: loss, spring forgotten
       ++counters_.contact_losses;
     }
     // Contact events need no restart: the Hertz force and the capped spring force both
     // vanish at h = 2ε. The lubrication cutoff does: R jumps from its value at h_c to 0.
-    if (found[2 * s + 1] != 0) {
+    if (per_slot == 2 && found[per_slot * s + 1] != 0) {
       jump = true;
       ++counters_.cutoff_crossings;
     }

@@ -207,8 +207,9 @@ TEST(PairValidation, E_FrictionChangesRotationNotTranslation) {
 
 // (f) m ∈ {0.01, 2/7, 2}: contact duration within 1%; the static-regime sliding speed
 // scales like 1/k_t. Paper §3.2 and Fig. 2(d). Measured: mean |ΔU_t| over the rows in the
-// static regime, times k_t, must agree within 25% between m = 2/7 and m = 2 (at m = 0.01 the
-// spring is too soft to hold: it has no static regime, recorded as such).
+// static regime, times k_t, must agree within 25% between m = 2/7 and m = 2. At m = 0.01
+// (k_t = 50) the spring takes most of the static phase to load (Fig. 2d), so its slip is not
+// in the 1/k_t regime; its product is recorded, not asserted.
 TEST(PairValidation, F_TangentialStiffnessChangesOnlyTheStaticSlip) {
   std::vector<double> durations;
   std::map<double, double> slip_times_kt;
@@ -227,7 +228,10 @@ TEST(PairValidation, F_TangentialStiffnessChangesOnlyTheStaticSlip) {
       }
     const double kt = number(r, "tangential_stiffness");
     record("f", "static_rows_m_" + std::to_string(m), count);
-    if (count > 0) slip_times_kt[m] = kt * sum / count;
+    if (count > 0) {
+      slip_times_kt[m] = kt * sum / count;
+      record("f", "kt_times_mean_static_slip_m_" + std::to_string(m), slip_times_kt[m]);
+    }
   }
   const auto [lo, hi] = std::minmax_element(durations.begin(), durations.end());
   record("f", "contact_durations_m_0.01_0.286_2", durations);

@@ -28,6 +28,7 @@ class AdamsBashforth4 final : public Integrator {
   void runge_kutta4_step(DynamicsModel& model, double strain, StateVector& state, double dt);
 
   double dt_;
+  double origin_ = 0.0;  // strain of step 0
   std::array<std::unique_ptr<StateVector>, 4> history_;  // f_n, f_{n−1}, f_{n−2}, f_{n−3}
   int history_length_ = 0;
   StateVector stage_state_;

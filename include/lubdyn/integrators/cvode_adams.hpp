@@ -20,7 +20,7 @@
 namespace lubdyn::integrators {
 
 struct CvodeOptions {
-  double rtol = 1e-7;   // relative to the particle radius (see error_weights in the .cpp)
+  double rtol = 1e-8;   // relative to the particle radius (see error_weights in the .cpp)
   double atol = 1e-9;
   int max_order = 12;
   double max_step = 0.0;  // 0: no limit

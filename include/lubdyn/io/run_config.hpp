@@ -16,7 +16,7 @@ enum class IntegratorKind { ab4, cvode };
 struct IntegratorConfig {
   IntegratorKind kind = IntegratorKind::ab4;
   double dt = 2e-4;            // ab4
-  double rtol = 1e-7;          // cvode, relative to the particle radius
+  double rtol = 1e-8;          // cvode, relative to the particle radius
   double atol = 1e-9;          // cvode
   int max_order = 12;          // cvode (Adams: 1–12)
   double max_step = 0.0;       // cvode, 0 = unlimited

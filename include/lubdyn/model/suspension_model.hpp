@@ -21,12 +21,20 @@
 
 namespace lubdyn::model {
 
+/// Which events the model exposes to an integrator that locates them (CVODE).
+enum class EventSet {
+  contacts_and_cutoff,  // h = 2ε and h = h_c of every listed pair (restart at h_c)
+  contacts,             // h = 2ε only; the cutoff jump is left to the error control
+  none,                 // contacts registered at step boundaries, as with AB4
+};
+
 struct ModelParameters {
   physics::ContactLaw contact{};
   double lubrication_cutoff = 0.5;  // h_c
   double gap_floor = 1e-6;          // lubrication evaluated at max(h, gap_floor)
   double neighbour_skin = 0.3;      // Verlet skin, in radii
   mobility::SolverOptions solver{};
+  EventSet events = EventSet::contacts_and_cutoff;
 };
 
 /// A pair in contact (h ≤ 2ε at the last step boundary) and its spring.
@@ -65,8 +73,8 @@ class SuspensionModel final : public integrators::DynamicsModel {
   void begin_step(double strain, const double* x, double* dxdt) override;
   void end_step(double strain_old, double strain_new, const double* x_new) override;
 
-  /// Events for CVODE: two per neighbour-list pair, h − 2ε (contact onset/loss) and h − h_c
-  /// (the lubrication cutoff, where the resistance matrix jumps). Pairs keep their slot while
+  /// Events for CVODE: per neighbour-list pair h − 2ε (contact onset/loss) and h − h_c (the
+  /// lubrication cutoff, where the resistance matrix jumps), as ModelParameters::events says. Pairs keep their slot while
   /// they stay listed; free slots read +1, so (re)assigning a slot never fakes a sign change.
   int event_count() override;
   void event_functions(double strain, const double* x, double* g) override;
@@ -108,6 +116,7 @@ class SuspensionModel final : public integrators::DynamicsModel {
   int register_new_contacts(double strain, const double* x);
   /// Give every listed pair an event slot (at step boundaries only).
   void sync_event_slots();
+  int events_per_slot() const;
 
   geometry::ShearBox box_;
   int particles_;

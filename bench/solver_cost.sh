@@ -1,0 +1,20 @@
+#!/usr/bin/env bash
+# Seconds per unit strain of each mobility back-end on one core for the paper's densest
+# system (N = 859, φ = 0.45, ε = 2e-3, μ = 0.5, AB4 at Δγ = 2e-4), from a saved sheared
+# state. Short runs (KLU: 5 steps); the first three steps are RK4 start-up with 4 solves
+# each, so s_per_strain slightly overstates a long run: ms_per_solve × 5000 is the
+# steady AB4 figure (one solve per step). Usage (repository root, after building):
+#   bash bench/solver_cost.sh [lubdyn]
+set -euo pipefail
+lubdyn="${1:-build/src/lubdyn}"
+printf "%-8s %8s %8s %10s %14s %14s %12s\n" solver steps solves wall_s ms_per_solve s_per_strain peak_RSS_MB
+for s in cholmod cg klu; do
+  /usr/bin/time -v "$lubdyn" run "bench/configs/solver_$s.json" --force --quiet --threads 1 2> "out/bench-$s.time"
+  rss=$(awk -F: '/Maximum resident/ {print $2/1024}' "out/bench-$s.time")
+  /usr/bin/python3 - "$s" "$rss" <<'PY'
+import json, sys
+s = json.load(open(f"out/bench-{sys.argv[1]}/summary.json"))
+ms = 1e3 * s["wall_seconds"] / s["mobility_solves"]
+print(f"{sys.argv[1]:<8} {s['steps']:8d} {s['mobility_solves']:8d} {s['wall_seconds']:10.2f} {ms:14.2f} {s['seconds_per_strain']:14.1f} {float(sys.argv[2]):12.1f}")
+PY
+done
