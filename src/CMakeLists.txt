@@ -20,8 +20,10 @@ add_library(lubdyn_core
   io/run_config.cpp
   io/output_files.cpp
   io/h5md_writer.cpp
+  io/checkpoint.cpp
   simulation/initial_state.cpp
   simulation/progress.cpp
+  simulation/steady_state.cpp
   simulation/integrator_factory.cpp
   simulation/run_driver.cpp
   simulation/pair_driver.cpp

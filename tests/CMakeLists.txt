@@ -9,6 +9,9 @@ add_executable(lubdyn_unit_tests
   test_cvode.cpp
   test_config.cpp
   test_smoke_run.cpp
+  test_initial_state.cpp
+  test_steady_state.cpp
+  test_restart.cpp
 )
 target_compile_options(lubdyn_unit_tests PRIVATE ${LUBDYN_WARNINGS})
 target_compile_definitions(lubdyn_unit_tests PRIVATE LUBDYN_EXECUTABLE="$<TARGET_FILE:lubdyn>")

@@ -8,6 +8,7 @@
 #include "commands.hpp"
 #include "thread_environment.hpp"
 #include "lubdyn/io/config_reader.hpp"
+#include "lubdyn/simulation/run_driver.hpp"
 #include "lubdyn/version.hpp"
 
 int main(int argc, char** argv) {
@@ -43,6 +44,9 @@ int main(int argc, char** argv) {
   try {
     if (*run) return lubdyn::cli::run_command(run_args);
     if (*pair) return lubdyn::cli::pair_command(pair_args);
+  } catch (const lubdyn::simulation::Interrupted& e) {
+    std::fprintf(stderr, "lubdyn: %s\n", e.what());
+    return 128 + e.signal();
   } catch (const lubdyn::io::ConfigError& e) {
     for (const auto& line : e.lines()) std::fprintf(stderr, "%s\n", line.c_str());
     return 2;

@@ -11,17 +11,16 @@ namespace lubdyn::cli {
 int run_command(const RunArguments& args) {
   // Validate everything before touching the output directory.
   io::RunConfig config = io::load_run_config(args.config);
-  if (args.resume)
-    throw std::runtime_error("--resume: checkpoints are not written by this version yet");
   const std::string dir = args.out.empty() ? config.output.dir : args.out;
   config.resolved["output"]["dir"] = dir;
-  io::prepare_output_directory(dir, args.force);
+  if (!args.resume) io::prepare_output_directory(dir, args.force);
   mobility::set_solver_threads(args.threads);
 
   simulation::RunOptions options;
   options.output_dir = dir;
   options.quiet = args.quiet;
   options.threads = args.threads;
+  options.resume = args.resume;
   const auto summary = simulation::run_simulation(config, options);
   if (!args.quiet)
     std::fprintf(stderr, "lubdyn: wrote %s/summary.json (%.3g strain/s, N_c = %.3f)\n", dir.c_str(),

@@ -121,4 +121,10 @@ void NeighbourList::build(const ShearBox& box, std::span<const double> positions
   ++builds_;
 }
 
+void NeighbourList::restore(const ShearBox& box, std::span<const double> reference,
+                            double reference_strain, std::int64_t builds) {
+  build(box, reference, reference_strain);
+  builds_ = builds;
+}
+
 }  // namespace lubdyn::geometry

@@ -51,6 +51,37 @@ double AdamsBashforth4::step(DynamicsModel& model, double strain, StateVector& s
   return new_strain;
 }
 
+IntegratorSnapshot AdamsBashforth4::snapshot() const {
+  IntegratorSnapshot s;
+  s.kind = name();
+  for (int k = 0; k < history_length_; ++k) {
+    const auto span = history_[static_cast<std::size_t>(k)]->span();
+    s.vectors.emplace_back(span.begin(), span.end());
+  }
+  s.reals = {dt_, origin_};
+  s.integers = {history_length_, stats_.steps, stats_.rhs_evaluations};
+  return s;
+}
+
+void AdamsBashforth4::restore(const IntegratorSnapshot& s) {
+  if (s.kind != name() || s.reals.size() != 2 || s.integers.size() != 3)
+    throw std::invalid_argument("AB4: checkpoint was not written by AB4");
+  if (s.reals[0] != dt_) throw std::invalid_argument("AB4: checkpoint has a different dt");
+  const int length = static_cast<int>(s.integers[0]);
+  if (length < 0 || length > 4 || static_cast<int>(s.vectors.size()) != length)
+    throw std::invalid_argument("AB4: checkpoint history is malformed");
+  for (int k = 0; k < length; ++k) {
+    auto& target = *history_[static_cast<std::size_t>(k)];
+    if (s.vectors[static_cast<std::size_t>(k)].size() != target.size())
+      throw std::invalid_argument("AB4: checkpoint history has the wrong size");
+    std::copy(s.vectors[static_cast<std::size_t>(k)].begin(), s.vectors[static_cast<std::size_t>(k)].end(), target.data());
+  }
+  history_length_ = length;
+  origin_ = s.reals[1];
+  stats_.steps = s.integers[1];
+  stats_.rhs_evaluations = s.integers[2];
+}
+
 void AdamsBashforth4::runge_kutta4_step(DynamicsModel& model, double strain, StateVector& state,
                                         double dt) {
   // k1 = history_[0] (already evaluated). sum accumulates k1 + 2k2 + 2k3 + k4.

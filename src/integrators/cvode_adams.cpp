@@ -143,6 +143,20 @@ CvodeStats CvodeAdams::cvode_stats() const {
   return s;
 }
 
+IntegratorSnapshot CvodeAdams::snapshot() const {
+  const CvodeStats s = cvode_stats();
+  return {name(), {}, {}, {s.steps, s.rhs_evaluations, s.step_start_evaluations, s.error_test_failures,
+                           s.convergence_failures, s.root_evaluations, s.events, s.reinitializations}};
+}
+
+void CvodeAdams::restore(const IntegratorSnapshot& s) {
+  if (s.kind != name() || s.integers.size() != 8)
+    throw std::invalid_argument("CVODE: checkpoint was not written by CVODE");
+  totals_ = {s.integers[0], s.integers[1], s.integers[2], s.integers[3],
+             s.integers[4], s.integers[5], s.integers[6], s.integers[7]};
+  since_init_ = {};
+}
+
 IntegratorStats CvodeAdams::stats() const {
   const CvodeStats s = cvode_stats();
   return {s.steps, s.rhs_evaluations + s.step_start_evaluations};

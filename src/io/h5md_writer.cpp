@@ -1,95 +1,79 @@
 // H5MD 1.1 writer on the HDF5 C API (h5md.nongnu.org). Every time-dependent element is a
 // group {step, time, value} with an unlimited first dimension, chunked one frame per chunk
 // and deflate-compressed. The Lees–Edwards cell is written as a triclinic edge matrix per
-// frame plus the offset γL as its own observable (as ESPResSo does).
-#include <hdf5.h>
-
+// frame plus the offset γL as its own observable (as ESPResSo does). After each frame the
+// file is flushed and the attribute /h5md/lubdyn_committed_frames updated: a reader of a
+// file whose writer was killed trusts that count (the frame in flight may be incomplete).
 #include <array>
 #include <stdexcept>
 #include <vector>
 
+#include "hdf5_util.hpp"
 #include "lubdyn/io/trajectory_writer.hpp"
 #include "lubdyn/version.hpp"
 
 namespace lubdyn::io {
 namespace {
 
-void check(herr_t status, const char* what) {
-  if (status < 0) throw std::runtime_error(std::string("HDF5: ") + what + " failed");
-}
-hid_t check_id(hid_t id, const char* what) {
-  if (id < 0) throw std::runtime_error(std::string("HDF5: ") + what + " failed");
-  return id;
-}
+using hdf5::check;
+using hdf5::check_id;
+using hdf5::Handle;
 
-void write_string_attribute(hid_t object, const char* name, const std::string& value) {
-  const hid_t type = H5Tcopy(H5T_C_S1);
-  H5Tset_size(type, std::max<std::size_t>(1, value.size()));
-  H5Tset_strpad(type, H5T_STR_NULLTERM);
-  const hid_t space = H5Screate(H5S_SCALAR);
-  const hid_t attr = check_id(H5Acreate2(object, name, type, space, H5P_DEFAULT, H5P_DEFAULT), name);
-  check(H5Awrite(attr, type, value.c_str()), name);
-  H5Aclose(attr);
-  H5Sclose(space);
-  H5Tclose(type);
-}
-
-template <typename T>
-void write_array_attribute(hid_t object, const char* name, hid_t type, const std::vector<T>& v) {
-  const hsize_t n = v.size();
-  const hid_t space = H5Screate_simple(1, &n, nullptr);
-  const hid_t attr = check_id(H5Acreate2(object, name, type, space, H5P_DEFAULT, H5P_DEFAULT), name);
-  check(H5Awrite(attr, type, v.data()), name);
-  H5Aclose(attr);
-  H5Sclose(space);
-}
-
-hid_t create_group(hid_t parent, const char* name) {
-  return check_id(H5Gcreate2(parent, name, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), name);
-}
+/// Tags that keep the create and reopen constructors apart ({} would match both).
+struct Create {};
+struct Reopen {};
 
 /// A dataset of shape (frames, inner...) that grows by one frame per append.
 class Series {
  public:
   Series() = default;
-  Series(hid_t parent, const char* name, hid_t type, std::vector<hsize_t> inner) : type_(type) {
+  Series(Create, hid_t parent, const char* name, hid_t type, std::vector<hsize_t> inner) : type_(type) {
     dims_ = {0};
     dims_.insert(dims_.end(), inner.begin(), inner.end());
     std::vector<hsize_t> max = dims_, chunk = dims_;
     max[0] = H5S_UNLIMITED;
-    chunk[0] = inner.empty() ? 1024 : 1;  // scalars: many per chunk
-    const hid_t space = H5Screate_simple(static_cast<int>(dims_.size()), dims_.data(), max.data());
-    const hid_t plist = H5Pcreate(H5P_DATASET_CREATE);
+    hsize_t row = 1;
+    for (auto d : inner) row *= d;
+    // Per-frame arrays (N × 3) get one frame per chunk; scalars and short table rows
+    // (contacts) many rows per chunk.
+    chunk[0] = row > 16 ? 1 : 1024;
+    Handle space(H5Screate_simple(static_cast<int>(dims_.size()), dims_.data(), max.data()));
+    Handle plist(H5Pcreate(H5P_DATASET_CREATE));
     check(H5Pset_chunk(plist, static_cast<int>(chunk.size()), chunk.data()), "set_chunk");
     if (!inner.empty()) {
       H5Pset_shuffle(plist);
       H5Pset_deflate(plist, 1);
     }
-    dataset_ = check_id(H5Dcreate2(parent, name, type, space, H5P_DEFAULT, plist, H5P_DEFAULT), name);
-    H5Pclose(plist);
-    H5Sclose(space);
+    dataset_ = Handle(check_id(H5Dcreate2(parent, name, type, space, H5P_DEFAULT, plist, H5P_DEFAULT), name));
   }
-  void append(const void* data) {
-    ++dims_[0];
+  /// Open an existing series and cut it to `keep` rows.
+  Series(Reopen, hid_t parent, const char* name, hid_t type, std::int64_t keep) : type_(type) {
+    dataset_ = Handle(check_id(H5Dopen2(parent, name, H5P_DEFAULT), std::string("open ") + name));
+    Handle space(H5Dget_space(dataset_));
+    dims_.assign(static_cast<std::size_t>(H5Sget_simple_extent_ndims(space)), 0);
+    H5Sget_simple_extent_dims(space, dims_.data(), nullptr);
+    if (static_cast<std::int64_t>(dims_[0]) < keep)
+      throw std::runtime_error(std::string("trajectory: series ") + name + " has fewer frames than the checkpoint");
+    dims_[0] = static_cast<hsize_t>(keep);
     check(H5Dset_extent(dataset_, dims_.data()), "set_extent");
-    const hid_t file_space = H5Dget_space(dataset_);
-    std::vector<hsize_t> start(dims_.size(), 0), count = dims_;
-    start[0] = dims_[0] - 1;
-    count[0] = 1;
-    check(H5Sselect_hyperslab(file_space, H5S_SELECT_SET, start.data(), nullptr, count.data(), nullptr),
-          "select");
-    const hid_t memory_space = H5Screate_simple(static_cast<int>(count.size()), count.data(), nullptr);
-    check(H5Dwrite(dataset_, type_, memory_space, file_space, H5P_DEFAULT, data), "write");
-    H5Sclose(memory_space);
-    H5Sclose(file_space);
   }
-  void close() {
-    if (dataset_ >= 0) H5Dclose(dataset_);
-    dataset_ = -1;
+  hsize_t rows() const { return dims_.empty() ? 0 : dims_[0]; }
+  /// Append `count` rows (one frame is one row).
+  void append(const void* data, hsize_t count = 1) {
+    if (count == 0) return;
+    dims_[0] += count;
+    check(H5Dset_extent(dataset_, dims_.data()), "set_extent");
+    Handle file_space(H5Dget_space(dataset_));
+    std::vector<hsize_t> start(dims_.size(), 0), block = dims_;
+    start[0] = dims_[0] - count;
+    block[0] = count;
+    check(H5Sselect_hyperslab(file_space, H5S_SELECT_SET, start.data(), nullptr, block.data(), nullptr), "select");
+    Handle memory_space(H5Screate_simple(static_cast<int>(block.size()), block.data(), nullptr));
+    check(H5Dwrite(dataset_, type_, memory_space, file_space, H5P_DEFAULT, data), "write");
   }
 
  private:
-  hid_t dataset_ = -1;
+  Handle dataset_;
   hid_t type_ = -1;
   std::vector<hsize_t> dims_;
 };
@@ -98,91 +82,37 @@ class Series {
 class TimeSeries {
  public:
   TimeSeries() = default;
-  TimeSeries(hid_t parent, const char* name, hid_t type, std::vector<hsize_t> inner) {
-    group_ = create_group(parent, name);
-    step_ = Series(group_, "step", H5T_NATIVE_INT64, {});
-    time_ = Series(group_, "time", H5T_NATIVE_DOUBLE, {});
-    value_ = Series(group_, "value", type, std::move(inner));
-  }
+  TimeSeries(Create c, hid_t parent, const char* name, hid_t type, std::vector<hsize_t> inner)
+      : group_(hdf5::create_group(parent, name)),
+        step_(c, group_, "step", H5T_NATIVE_INT64, {}),
+        time_(c, group_, "time", H5T_NATIVE_DOUBLE, {}),
+        value_(c, group_, "value", type, std::move(inner)) {}
+  TimeSeries(Reopen r, hid_t parent, const char* name, hid_t type, std::int64_t keep)
+      : group_(hdf5::open_group(parent, name)),
+        step_(r, group_, "step", H5T_NATIVE_INT64, keep),
+        time_(r, group_, "time", H5T_NATIVE_DOUBLE, keep),
+        value_(r, group_, "value", type, keep) {}
   void append(std::int64_t step, double time, const void* value) {
     step_.append(&step);
     time_.append(&time);
     value_.append(value);
   }
-  void close() {
-    step_.close();
-    time_.close();
-    value_.close();
-    if (group_ >= 0) H5Gclose(group_);
-    group_ = -1;
-  }
 
  private:
-  hid_t group_ = -1;
+  Handle group_;
   Series step_, time_, value_;
 };
 
 class H5mdWriter final : public TrajectoryWriter {
  public:
-  H5mdWriter(const std::string& path, const TrajectoryLayout& layout) : layout_(layout) {
-    file_ = H5Fcreate(path.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT);
-    if (file_ < 0) throw std::runtime_error(path + ": cannot create HDF5 file");
-    const hsize_t n = static_cast<hsize_t>(layout.particles);
-
-    const hid_t h5md = create_group(file_, "h5md");
-    write_array_attribute<int>(h5md, "version", H5T_NATIVE_INT, {1, 1});
-    const hid_t author = create_group(h5md, "author");
-    write_string_attribute(author, "name", "lubdyn user");
-    H5Gclose(author);
-    const hid_t creator = create_group(h5md, "creator");
-    write_string_attribute(creator, "name", "lubdyn");
-    write_string_attribute(creator, "version", kVersion);
-    H5Gclose(creator);
-    H5Gclose(h5md);
-
-    const hid_t particles = create_group(file_, "particles");
-    const hid_t all = create_group(particles, "all");
-    const hid_t box = create_group(all, "box");
-    write_array_attribute<int>(box, "dimension", H5T_NATIVE_INT, {3});
-    const bool periodic = layout.box_length > 0.0;
-    {
-      const hid_t type = H5Tcopy(H5T_C_S1);
-      H5Tset_size(type, 9);
-      const char boundary[3][9] = {"periodic", "periodic", "periodic"};
-      const char none[3][9] = {"none", "none", "none"};
-      const hsize_t three = 3;
-      const hid_t space = H5Screate_simple(1, &three, nullptr);
-      const hid_t attr = H5Acreate2(box, "boundary", type, space, H5P_DEFAULT, H5P_DEFAULT);
-      check(H5Awrite(attr, type, periodic ? boundary : none), "boundary");
-      H5Aclose(attr);
-      H5Sclose(space);
-      H5Tclose(type);
-    }
-    if (periodic) edges_ = TimeSeries(box, "edges", H5T_NATIVE_DOUBLE, {3, 3});
-    H5Gclose(box);
-    position_ = TimeSeries(all, "position", H5T_NATIVE_DOUBLE, {n, 3});
-    if (layout.velocities) {
-      velocity_ = TimeSeries(all, "velocity", H5T_NATIVE_DOUBLE, {n, 3});
-      angular_velocity_ = TimeSeries(all, "angular_velocity", H5T_NATIVE_DOUBLE, {n, 3});
-    }
-    H5Gclose(all);
-    H5Gclose(particles);
-
-    const hid_t observables = create_group(file_, "observables");
-    contacts_ = TimeSeries(observables, "contacts_per_particle", H5T_NATIVE_DOUBLE, {});
-    gap_floor_ = TimeSeries(observables, "gap_floor_uses", H5T_NATIVE_INT64, {});
-    if (periodic) offset_ = TimeSeries(observables, "lees_edwards_offset", H5T_NATIVE_DOUBLE, {});
-    H5Gclose(observables);
-
-    const hid_t parameters = create_group(file_, "parameters");
-    write_string_attribute(parameters, "config_json", layout.parameters.dump());
-    H5Gclose(parameters);
-    flush();
-  }
-  ~H5mdWriter() override {
-    for (TimeSeries* s : {&edges_, &position_, &velocity_, &angular_velocity_, &contacts_, &gap_floor_, &offset_})
-      s->close();
-    if (file_ >= 0) H5Fclose(file_);
+  /// keep_frames < 0: create a new file; otherwise reopen and cut to keep_frames.
+  H5mdWriter(const std::string& path, const TrajectoryLayout& layout, std::int64_t keep_frames)
+      : layout_(layout) {
+    hdf5::quiet_errors();
+    if (keep_frames < 0)
+      create(path);
+    else
+      reopen(path, keep_frames);
   }
 
   void write_frame(const FrameData& f) override {
@@ -194,10 +124,12 @@ class H5mdWriter final : public TrajectoryWriter {
         throw std::invalid_argument("frame: velocities missing");
       velocity_.append(f.step, f.strain, f.velocities.data());
       angular_velocity_.append(f.step, f.strain, f.angular_velocities.data());
+      sigma2_uy_.append(f.step, f.strain, &f.sigma2_uy);
+      sigma2_omega_.append(f.step, f.strain, &f.sigma2_omega);
     }
     contacts_.append(f.step, f.strain, &f.contacts_per_particle);
     gap_floor_.append(f.step, f.strain, &f.gap_floor_uses);
-    if (layout_.box_length > 0.0) {
+    if (periodic()) {
       // Sheared cell: edge vectors as rows (L,0,0), (γL,L,0), (0,0,L); offset γL.
       const double l = layout_.box_length;
       const std::array<double, 9> edges = {l, 0, 0, f.strain * l, l, 0, 0, 0, l};
@@ -205,16 +137,131 @@ class H5mdWriter final : public TrajectoryWriter {
       const double offset = f.strain * l;
       offset_.append(f.step, f.strain, &offset);
     }
+    if (layout_.contacts) {
+      const std::int64_t first = static_cast<std::int64_t>(contact_pair_.rows());
+      const std::int64_t count = static_cast<std::int64_t>(f.contact_gaps.size());
+      contact_first_.append(f.step, f.strain, &first);
+      contact_count_.append(f.step, f.strain, &count);
+      contact_pair_.append(f.contact_pairs.data(), static_cast<hsize_t>(count));
+      contact_spring_.append(f.contact_springs.data(), static_cast<hsize_t>(count));
+      contact_velocity_.append(f.contact_surface_velocities.data(), static_cast<hsize_t>(count));
+      contact_gap_.append(f.contact_gaps.data(), static_cast<hsize_t>(count));
+    }
     ++frames_;
     flush();
   }
-  void flush() override { check(H5Fflush(file_, H5F_SCOPE_GLOBAL), "flush"); }
+  void flush() override {
+    check(H5Fflush(file_, H5F_SCOPE_GLOBAL), "flush");
+    Handle h5md(hdf5::open_group(file_, "h5md"));
+    hdf5::write_array_attribute<std::int64_t>(h5md, "lubdyn_committed_frames", {frames_});
+    check(H5Fflush(file_, H5F_SCOPE_GLOBAL), "flush");
+  }
   std::int64_t frames() const override { return frames_; }
 
  private:
+  bool periodic() const { return layout_.box_length > 0.0; }
+
+  void create(const std::string& path) {
+    file_ = Handle(H5Fcreate(path.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT));
+    if (file_ < 0) throw std::runtime_error(path + ": cannot create HDF5 file");
+    const hsize_t n = static_cast<hsize_t>(layout_.particles);
+    {
+      Handle h5md(hdf5::create_group(file_, "h5md"));
+      hdf5::write_array_attribute<int>(h5md, "version", {1, 1});
+      Handle author(hdf5::create_group(h5md, "author"));
+      hdf5::write_string_attribute(author, "name", "lubdyn user");
+      Handle creator(hdf5::create_group(h5md, "creator"));
+      hdf5::write_string_attribute(creator, "name", "lubdyn");
+      hdf5::write_string_attribute(creator, "version", kVersion);
+    }
+    Handle particles(hdf5::create_group(file_, "particles"));
+    Handle all(hdf5::create_group(particles, "all"));
+    {
+      Handle box(hdf5::create_group(all, "box"));
+      hdf5::write_array_attribute<int>(box, "dimension", {3});
+      Handle type(H5Tcopy(H5T_C_S1));
+      H5Tset_size(type, 9);
+      const char boundary[3][9] = {"periodic", "periodic", "periodic"};
+      const char none[3][9] = {"none", "none", "none"};
+      const hsize_t three = 3;
+      Handle space(H5Screate_simple(1, &three, nullptr));
+      Handle attr(H5Acreate2(box, "boundary", type, space, H5P_DEFAULT, H5P_DEFAULT));
+      check(H5Awrite(attr, type, periodic() ? boundary : none), "boundary");
+      if (periodic()) edges_ = TimeSeries(Create{}, box, "edges", H5T_NATIVE_DOUBLE, {3, 3});
+    }
+    position_ = TimeSeries(Create{}, all, "position", H5T_NATIVE_DOUBLE, {n, 3});
+    if (layout_.velocities) {
+      velocity_ = TimeSeries(Create{}, all, "velocity", H5T_NATIVE_DOUBLE, {n, 3});
+      angular_velocity_ = TimeSeries(Create{}, all, "angular_velocity", H5T_NATIVE_DOUBLE, {n, 3});
+    }
+    Handle observables(hdf5::create_group(file_, "observables"));
+    contacts_ = TimeSeries(Create{}, observables, "contacts_per_particle", H5T_NATIVE_DOUBLE, {});
+    gap_floor_ = TimeSeries(Create{}, observables, "gap_floor_uses", H5T_NATIVE_INT64, {});
+    if (layout_.velocities) {
+      sigma2_uy_ = TimeSeries(Create{}, observables, "sigma2_Uy", H5T_NATIVE_DOUBLE, {});
+      sigma2_omega_ = TimeSeries(Create{}, observables, "sigma2_Omega", H5T_NATIVE_DOUBLE, {});
+    }
+    if (periodic()) offset_ = TimeSeries(Create{}, observables, "lees_edwards_offset", H5T_NATIVE_DOUBLE, {});
+    if (layout_.contacts) {
+      Handle contacts(hdf5::create_group(file_, "contacts"));
+      contact_first_ = TimeSeries(Create{}, contacts, "first", H5T_NATIVE_INT64, {});
+      contact_count_ = TimeSeries(Create{}, contacts, "count", H5T_NATIVE_INT64, {});
+      contact_pair_ = Series(Create{}, contacts, "pair", H5T_NATIVE_INT64, {2});
+      contact_spring_ = Series(Create{}, contacts, "spring", H5T_NATIVE_DOUBLE, {3});
+      contact_velocity_ = Series(Create{}, contacts, "surface_velocity", H5T_NATIVE_DOUBLE, {3});
+      contact_gap_ = Series(Create{}, contacts, "gap", H5T_NATIVE_DOUBLE, {});
+    }
+    Handle parameters(hdf5::create_group(file_, "parameters"));
+    hdf5::write_string_attribute(parameters, "config_json", layout_.parameters.dump());
+    flush();
+  }
+
+  void reopen(const std::string& path, std::int64_t keep) {
+    file_ = Handle(H5Fopen(path.c_str(), H5F_ACC_RDWR, H5P_DEFAULT));
+    if (file_ < 0) throw std::runtime_error(path + ": cannot reopen the trajectory to resume");
+    Handle all(hdf5::open_group(file_, "particles/all"));
+    if (periodic()) {
+      Handle box(hdf5::open_group(all, "box"));
+      edges_ = TimeSeries(Reopen{}, box, "edges", H5T_NATIVE_DOUBLE, keep);
+    }
+    position_ = TimeSeries(Reopen{}, all, "position", H5T_NATIVE_DOUBLE, keep);
+    if (layout_.velocities) {
+      velocity_ = TimeSeries(Reopen{}, all, "velocity", H5T_NATIVE_DOUBLE, keep);
+      angular_velocity_ = TimeSeries(Reopen{}, all, "angular_velocity", H5T_NATIVE_DOUBLE, keep);
+    }
+    Handle observables(hdf5::open_group(file_, "observables"));
+    contacts_ = TimeSeries(Reopen{}, observables, "contacts_per_particle", H5T_NATIVE_DOUBLE, keep);
+    gap_floor_ = TimeSeries(Reopen{}, observables, "gap_floor_uses", H5T_NATIVE_INT64, keep);
+    if (layout_.velocities) {
+      sigma2_uy_ = TimeSeries(Reopen{}, observables, "sigma2_Uy", H5T_NATIVE_DOUBLE, keep);
+      sigma2_omega_ = TimeSeries(Reopen{}, observables, "sigma2_Omega", H5T_NATIVE_DOUBLE, keep);
+    }
+    if (periodic()) offset_ = TimeSeries(Reopen{}, observables, "lees_edwards_offset", H5T_NATIVE_DOUBLE, keep);
+    if (layout_.contacts) {
+      Handle contacts(hdf5::open_group(file_, "contacts"));
+      contact_first_ = TimeSeries(Reopen{}, contacts, "first", H5T_NATIVE_INT64, keep);
+      contact_count_ = TimeSeries(Reopen{}, contacts, "count", H5T_NATIVE_INT64, keep);
+      // Contact rows end where the first dropped frame's rows began.
+      std::int64_t rows = 0;
+      if (keep > 0) {
+        const auto first = hdf5::read_dataset<std::int64_t>(contacts, "first/value");
+        const auto count = hdf5::read_dataset<std::int64_t>(contacts, "count/value");
+        rows = first[static_cast<std::size_t>(keep - 1)] + count[static_cast<std::size_t>(keep - 1)];
+      }
+      contact_pair_ = Series(Reopen{}, contacts, "pair", H5T_NATIVE_INT64, rows);
+      contact_spring_ = Series(Reopen{}, contacts, "spring", H5T_NATIVE_DOUBLE, rows);
+      contact_velocity_ = Series(Reopen{}, contacts, "surface_velocity", H5T_NATIVE_DOUBLE, rows);
+      contact_gap_ = Series(Reopen{}, contacts, "gap", H5T_NATIVE_DOUBLE, rows);
+    }
+    frames_ = keep;
+    flush();
+  }
+
   TrajectoryLayout layout_;
-  hid_t file_ = -1;
-  TimeSeries edges_, position_, velocity_, angular_velocity_, contacts_, gap_floor_, offset_;
+  Handle file_;
+  TimeSeries edges_, position_, velocity_, angular_velocity_, contacts_, gap_floor_, offset_,
+      sigma2_uy_, sigma2_omega_, contact_first_, contact_count_;
+  Series contact_pair_, contact_spring_, contact_velocity_, contact_gap_;
   std::int64_t frames_ = 0;
 };
 
@@ -222,7 +269,13 @@ class H5mdWriter final : public TrajectoryWriter {
 
 std::unique_ptr<TrajectoryWriter> create_h5md_writer(const std::string& path,
                                                      const TrajectoryLayout& layout) {
-  return std::make_unique<H5mdWriter>(path, layout);
+  return std::make_unique<H5mdWriter>(path, layout, -1);
+}
+
+std::unique_ptr<TrajectoryWriter> reopen_h5md_writer(const std::string& path,
+                                                     const TrajectoryLayout& layout,
+                                                     std::int64_t keep_frames) {
+  return std::make_unique<H5mdWriter>(path, layout, keep_frames);
 }
 
 }  // namespace lubdyn::io

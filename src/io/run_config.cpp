@@ -77,9 +77,6 @@ void read_common(ConfigReader& r, CommonConfig& c, const std::string& default_ou
   if (c.output.dir.empty()) r.error("output.dir", "must not be empty");
   c.output.velocities = r.boolean("output", "velocities", true);
   c.output.contacts = r.boolean("output", "contacts", false);
-  if (c.output.contacts)
-    r.error("output.contacts", "per-frame contact lists are not written by this version yet; "
-                               "set false");
 }
 
 }  // namespace
@@ -140,12 +137,16 @@ RunConfig parse_run_config(const nlohmann::json& root, const std::string& file) 
 
   auto& run = c.run;
   if (r.has("run", "warmup_strain") && root.at("run").at("warmup_strain").is_string()) {
-    r.reject_if_present("run", "warmup_strain",
-                        "\"auto\" (steady-state detection) is not available in this version; give "
-                        "a strain");
+    const std::string value = root.at("run").at("warmup_strain").get<std::string>();
+    r.string("run", "warmup_strain", "auto");
+    if (value != "auto") r.error("run.warmup_strain", "must be a number or \"auto\", got \"" + value + "\"");
+    run.auto_warmup = true;
   } else {
     run.warmup_strain = r.number("run", "warmup_strain", 0.0, Range::non_negative());
   }
+  run.steady_state_window = r.number("run", "steady_state_window", 2.0, Range::positive());
+  run.steady_state_tolerance = r.number("run", "steady_state_tolerance", 0.02, Range::open(0.0, 1.0));
+  run.max_warmup_strain = r.number("run", "max_warmup_strain", 200.0, Range::positive());
   run.strain = r.number("run", "strain", std::nullopt, Range::positive());
   run.sample_interval = r.number("run", "sample_interval", 0.1, Range::positive());
   run.checkpoint_interval = r.number("run", "checkpoint_interval", 5.0, Range::positive());
@@ -156,7 +157,7 @@ RunConfig parse_run_config(const nlohmann::json& root, const std::string& file) 
       r.error("run.sample_interval", "must be a whole number of integrator.dt steps");
     if (run.strain > 0.0 && !is_whole_multiple(run.strain, dt))
       r.error("run.strain", "must be a whole number of integrator.dt steps");
-    if (!is_whole_multiple(run.warmup_strain, dt))
+    if (!run.auto_warmup && !is_whole_multiple(run.warmup_strain, dt))
       r.error("run.warmup_strain", "must be a whole number of integrator.dt steps");
   }
 

@@ -1,5 +1,6 @@
 #include "lubdyn/model/suspension_model.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <span>
@@ -110,18 +111,19 @@ void SuspensionModel::velocities(double strain, const double* x, double* dxdt) {
 void SuspensionModel::begin_step(double strain, const double* x, double* dxdt) {
   evaluate(strain, x, dxdt);
   sync_event_slots();
-  const auto& law = parameters_.contact;
-  for (auto& [key, c] : contacts_) {
-    const PairGeometry g = pair_geometry(c.i, c.j, x, strain);
-    const Vec6 ua = solution_.segment<6>(6 * c.i);
-    const Vec6 ub = solution_.segment<6>(6 * c.j);
-    c.normal = g.normal;
-    c.gap = g.gap;
-    c.normal_force = law.hertz_normal_force_magnitude(g.gap);
-    c.surface_velocity = physics::relative_surface_velocity(
-        g.normal, g.separation, ua.head<3>(), ub.head<3>(),
-        geometry::imposed_rotation() + ua.tail<3>(), geometry::imposed_rotation() + ub.tail<3>());
-  }
+  for (auto& [key, c] : contacts_) update_kinematics(c, strain, x);
+}
+
+void SuspensionModel::update_kinematics(Contact& c, double strain, const double* x) const {
+  const PairGeometry g = pair_geometry(c.i, c.j, x, strain);
+  const Vec6 ua = solution_.segment<6>(6 * c.i);
+  const Vec6 ub = solution_.segment<6>(6 * c.j);
+  c.normal = g.normal;
+  c.gap = g.gap;
+  c.normal_force = parameters_.contact.hertz_normal_force_magnitude(g.gap);
+  c.surface_velocity = physics::relative_surface_velocity(
+      g.normal, g.separation, ua.head<3>(), ub.head<3>(), geometry::imposed_rotation() + ua.tail<3>(),
+      geometry::imposed_rotation() + ub.tail<3>());
 }
 
 void SuspensionModel::end_step(double strain_old, double strain_new, const double* x_new) {
@@ -271,6 +273,50 @@ double SuspensionModel::minimum_gap(double strain, const double* x) {
   for (const auto& pr : neighbours_.pairs())
     smallest = std::min(smallest, pair_geometry(pr.i, pr.j, x, strain).gap);
   return smallest;
+}
+
+std::vector<Contact> SuspensionModel::contact_list(double strain, const double* x) const {
+  std::vector<Contact> list;
+  list.reserve(contacts_.size());
+  for (const auto& [key, stored] : contacts_) {
+    list.push_back(stored);
+    update_kinematics(list.back(), strain, x);
+  }
+  std::sort(list.begin(), list.end(), [](const Contact& a, const Contact& b) { return a.i != b.i ? a.i < b.i : a.j < b.j; });
+  return list;
+}
+
+ModelSnapshot SuspensionModel::snapshot() const {
+  ModelSnapshot s;
+  for (const auto& [key, c] : contacts_) s.contacts.push_back({c.i, c.j, c.spring, static_cast<int>(c.regime)});
+  std::sort(s.contacts.begin(), s.contacts.end(),
+            [](const auto& a, const auto& b) { return a.i != b.i ? a.i < b.i : a.j < b.j; });
+  s.counters = counters_;
+  s.neighbour_reference = neighbours_.reference_positions();
+  s.neighbour_reference_strain = neighbours_.reference_strain();
+  s.neighbour_builds = neighbours_.builds();
+  s.last_solution.assign(solution_.data(), solution_.data() + solution_.size());
+  return s;
+}
+
+void SuspensionModel::restore(const ModelSnapshot& s) {
+  if (s.last_solution.size() != static_cast<std::size_t>(solution_.size()) ||
+      s.neighbour_reference.size() != state_size())
+    throw std::invalid_argument("model snapshot does not match this model's particle count");
+  contacts_.clear();
+  for (const auto& r : s.contacts) {
+    Contact c;
+    c.i = r.i;
+    c.j = r.j;
+    c.spring = r.spring;
+    c.regime = static_cast<physics::FrictionRegime>(r.regime);
+    contacts_.emplace(geometry::pair_key(r.i, r.j), c);
+  }
+  counters_ = s.counters;
+  neighbours_.restore(box_, s.neighbour_reference, s.neighbour_reference_strain, s.neighbour_builds);
+  resistance_.set_pattern(particles_, neighbours_.pairs());
+  solution_ = Eigen::Map<const Eigen::VectorXd>(s.last_solution.data(), solution_.size());
+  slots_synced_for_build_ = -1;
 }
 
 void SuspensionModel::set_contact_spring(int i, int j, const Vec3& spring) {

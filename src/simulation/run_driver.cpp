@@ -1,165 +1,407 @@
 #include "lubdyn/simulation/run_driver.hpp"
 
+#include <atomic>
 #include <chrono>
 #include <cmath>
-#include <cstdio>
+#include <csignal>
 #include <filesystem>
+#include <optional>
 
-#include "lubdyn/simulation/integrator_factory.hpp"
+#include "lubdyn/io/checkpoint.hpp"
 #include "lubdyn/io/output_files.hpp"
 #include "lubdyn/io/trajectory_writer.hpp"
 #include "lubdyn/model/suspension_model.hpp"
 #include "lubdyn/simulation/initial_state.hpp"
+#include "lubdyn/simulation/integrator_factory.hpp"
 #include "lubdyn/simulation/progress.hpp"
+#include "lubdyn/simulation/steady_state.hpp"
 #include "lubdyn/version.hpp"
 
 namespace lubdyn::simulation {
-nlohmann::json run_simulation(const io::RunConfig& config, const RunOptions& options) {
-  const auto wall_start = std::chrono::steady_clock::now();
+namespace {
 
-  // Initial state.
-  std::vector<double> initial;
-  double placement_radius = 1.0;
-  int overlap_sweeps = 0;
-  int particles = config.particles.count;
-  double volume_fraction = config.particles.volume_fraction;
-  const double box_length = config.particles.box_length;
-  if (!config.particles.initial_state.empty()) {
-    initial = read_positions_csv(config.particles.initial_state);
-    particles = static_cast<int>(initial.size() / 3);
-    volume_fraction = io::volume_fraction_for(particles, box_length);
-  } else {
-    placement_radius = placement_radius_for(volume_fraction);
-    initial = random_sequential_placement(particles, box_length, placement_radius,
-                                          config.particles.seed).positions;
-    // Radius restored: remove the overlaps down to the gap at which the Hertz force balances
-    // the unit force, 2(ε − δ) (eq. 2.7).
-    if (placement_radius < 1.0) {
-      const auto& law = config.model.contact;
-      overlap_sweeps = remove_overlaps(initial, box_length, 2.0 * (law.roughness - law.delta));
-    }
+namespace fs = std::filesystem;
+
+std::atomic<int> stop_signal{0};
+extern "C" void request_stop(int signal) { stop_signal.store(signal); }
+
+/// Installs SIGTERM/SIGINT handlers for the lifetime of a run.
+class SignalGuard {
+ public:
+  SignalGuard() {
+    stop_signal.store(0);
+    previous_term_ = std::signal(SIGTERM, request_stop);
+    previous_int_ = std::signal(SIGINT, request_stop);
+  }
+  ~SignalGuard() {
+    std::signal(SIGTERM, previous_term_);
+    std::signal(SIGINT, previous_int_);
   }
 
-  const geometry::ShearBox box = geometry::ShearBox::lees_edwards(box_length);
-  model::SuspensionModel model(box, particles, config.model);
-  integrators::SundialsContext context;
-  integrators::StateVector state(model.state_size(), context);
-  std::copy(initial.begin(), initial.end(), state.data());
-  integrators::StateVector frame_velocities(model.state_size(), context);
+ private:
+  void (*previous_term_)(int);
+  void (*previous_int_)(int);
+};
 
-  const double start = config.run.initial_strain;
-  double strain = start;
-  model.initialize_contacts(strain, state.data());
-  const double initial_min_gap = model.minimum_gap(strain, state.data());
-  if (initial_min_gap < -config.max_overlap)
-    throw OverlapError("initial state: particles overlap by " + std::to_string(-initial_min_gap) +
-                       ", more than lubrication.max_overlap = " + std::to_string(config.max_overlap));
-  auto integrator = make_integrator(config.integrator, model, state, strain, context);
+/// The config keys that may differ between a checkpoint and its resumption.
+nlohmann::json comparable(nlohmann::json config) {
+  config.erase("output");
+  if (config.contains("run")) config["run"].erase("strain");
+  return config;
+}
 
-  io::TrajectoryLayout layout;
-  layout.particles = particles;
-  layout.box_length = box_length;
-  layout.velocities = config.output.velocities;
-  layout.parameters = config.resolved;
-  const std::string dir = options.output_dir;
-  auto writer = io::create_h5md_writer((std::filesystem::path(dir) / "trajectory.h5").string(), layout);
-
-  const double production_start = start + config.run.warmup_strain;
-  const double end = production_start + config.run.strain;
-  const auto frame_count = std::llround(config.run.strain / config.run.sample_interval);
-  auto frame_time = [&](std::int64_t k) {
-    return k >= frame_count ? end : production_start + static_cast<double>(k) * config.run.sample_interval;
-  };
-  const double tolerance = 1e-9 * std::max(1.0, std::abs(end));
-  std::vector<double> angular(3 * static_cast<std::size_t>(particles));
-  ProgressReporter progress(options.quiet, end - start);
-  const auto contacts_per_particle = [&] { return 2.0 * static_cast<double>(model.contacts().size()) / particles; };
-  double contacts_integral = 0.0;  // ∫ N_c dγ over production (time average, any step sizes)
+/// Progress of the driver itself, saved in checkpoints.
+struct Progress {
+  double strain = 0.0;
+  std::int64_t steps = 0;
+  std::int64_t next_frame = 0;
+  std::int64_t frames = 0;
+  bool production = false;
+  double production_start = 0.0;
+  double contacts_integral = 0.0;  // ∫ N_c dγ over production
   double min_gap_production = std::numeric_limits<double>::infinity();
+  double next_checkpoint = 0.0;
+  double wall_before = 0.0;  // wall seconds of earlier segments
+  int segments = 1;
+};
 
-  auto write_frame = [&](std::int64_t step) {
-    model.velocities(strain, state.data(), frame_velocities.data());
-    for (int p = 0; p < particles; ++p) {
-      const Vec3 w = model.angular_velocity(p);
+class RunDriver {
+ public:
+  RunDriver(const io::RunConfig& config, const RunOptions& options)
+      : config_(config), options_(options), dir_(options.output_dir) {}
+
+  nlohmann::json run() {
+    const auto wall_start = std::chrono::steady_clock::now();
+    if (options_.resume)
+      prepare_from_checkpoint();
+    else
+      prepare_fresh();
+    SignalGuard signals;
+    loop(wall_start);
+    const double wall = seconds_since(wall_start);
+    write_checkpoint(wall);
+    return finish(wall);
+  }
+
+ private:
+  static double seconds_since(std::chrono::steady_clock::time_point t) {
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - t).count();
+  }
+  std::string path(const char* name) const { return (fs::path(dir_) / name).string(); }
+
+  void build(int particles, const std::vector<double>& positions, double strain) {
+    particles_ = particles;
+    model_.emplace(geometry::ShearBox::lees_edwards(config_.particles.box_length), particles, config_.model);
+    state_.emplace(model_->state_size(), context_);
+    frame_velocities_.emplace(model_->state_size(), context_);
+    std::copy(positions.begin(), positions.end(), state_->data());
+    progress_.strain = strain;
+    layout_.particles = particles;
+    layout_.box_length = config_.particles.box_length;
+    layout_.velocities = config_.output.velocities;
+    layout_.contacts = config_.output.contacts;
+    layout_.parameters = config_.resolved;
+  }
+
+  void prepare_fresh() {
+    std::vector<double> initial;
+    int particles = config_.particles.count;
+    volume_fraction_ = config_.particles.volume_fraction;
+    const double box_length = config_.particles.box_length;
+    if (!config_.particles.initial_state.empty()) {
+      initial = read_positions_csv(config_.particles.initial_state);
+      particles = static_cast<int>(initial.size() / 3);
+      volume_fraction_ = io::volume_fraction_for(particles, box_length);
+    } else {
+      placement_radius_ = placement_radius_for(volume_fraction_);
+      initial = random_sequential_placement(particles, box_length, placement_radius_, config_.particles.seed).positions;
+      // Radius restored: overlaps pushed apart to the gap at which the Hertz force balances
+      // the unit force, 2(ε − δ) (eq. 2.7).
+      if (placement_radius_ < 1.0) {
+        const auto& law = config_.model.contact;
+        overlap_sweeps_ = remove_overlaps(initial, box_length, 2.0 * (law.roughness - law.delta));
+      }
+    }
+    const double start = config_.run.initial_strain;
+    build(particles, initial, start);
+    model_->initialize_contacts(start, state_->data());
+    initial_min_gap_ = model_->minimum_gap(start, state_->data());
+    if (initial_min_gap_ < -config_.max_overlap)
+      throw OverlapError("initial state: particles overlap by " + std::to_string(-initial_min_gap_) +
+                         ", more than lubrication.max_overlap = " + std::to_string(config_.max_overlap));
+    integrator_ = make_integrator(config_.integrator, *model_, *state_, start, context_);
+    start_strain_ = start;
+    detector_.emplace(start, config_.run.steady_state_window, config_.run.steady_state_tolerance);
+    if (!config_.run.auto_warmup && config_.run.warmup_strain <= 0.0) begin_production(start);
+    progress_.next_checkpoint = start + config_.run.checkpoint_interval;
+    writer_ = io::create_h5md_writer(path("trajectory.h5"), layout_);
+  }
+
+  void prepare_from_checkpoint() {
+    const io::Checkpoint c = io::read_checkpoint(path("checkpoint.h5"));
+    const auto& m = c.meta;
+    if (comparable(m.at("config")) != comparable(config_.resolved))
+      throw io::CheckpointError(path("checkpoint.h5") + ": written with a different config (only run.strain "
+                                                        "and output.* may change on --resume)");
+    build(m.at("N").get<int>(), c.positions, m.at("strain").get<double>());
+    model_->restore(c.model);
+    integrator_ = make_integrator(config_.integrator, *model_, *state_, progress_.strain, context_);
+    integrator_->restore(c.integrator);
+    volume_fraction_ = m.at("volume_fraction").get<double>();
+    placement_radius_ = m.at("placement_radius").get<double>();
+    overlap_sweeps_ = m.at("overlap_removal_sweeps").get<int>();
+    initial_min_gap_ = m.at("initial_min_gap").get<double>();
+    start_strain_ = m.at("start_strain").get<double>();
+    const auto& p = m.at("progress");
+    progress_.steps = p.at("steps").get<std::int64_t>();
+    progress_.next_frame = p.at("next_frame").get<std::int64_t>();
+    progress_.frames = p.at("frames").get<std::int64_t>();
+    progress_.production = p.at("production").get<bool>();
+    progress_.production_start = p.at("production_start").get<double>();
+    progress_.contacts_integral = p.at("contacts_integral").get<double>();
+    progress_.min_gap_production = p.at("min_gap_production").is_null() ? std::numeric_limits<double>::infinity()
+                                                                        : p.at("min_gap_production").get<double>();
+    progress_.next_checkpoint = p.at("next_checkpoint").get<double>();
+    progress_.wall_before = p.at("wall_seconds").get<double>();
+    progress_.segments = p.at("segments").get<int>() + 1;
+    detector_ = SteadyStateDetector::from_json(m.at("steady_state"));
+    writer_ = io::reopen_h5md_writer(path("trajectory.h5"), layout_, progress_.frames);
+    std::error_code ec;
+    fs::remove(path("summary.json"), ec);  // the run is unfinished again until it ends
+  }
+
+  double end_strain() const { return progress_.production ? progress_.production_start + config_.run.strain : INFINITY; }
+  std::int64_t frame_count() const { return std::llround(config_.run.strain / config_.run.sample_interval); }
+  double frame_time(std::int64_t k) const {
+    return k >= frame_count() ? end_strain() : progress_.production_start + static_cast<double>(k) * config_.run.sample_interval;
+  }
+  double tolerance() const { return 1e-9 * std::max(1.0, std::abs(progress_.strain)); }
+  double contacts_per_particle() const { return 2.0 * static_cast<double>(model_->contacts().size()) / particles_; }
+
+  void begin_production(double at) {
+    progress_.production = true;
+    progress_.production_start = at;
+    progress_.next_frame = 0;
+  }
+
+  /// The strain the next step must not pass.
+  double next_target() const {
+    if (progress_.production) return frame_time(progress_.next_frame);
+    if (config_.run.auto_warmup) return reachable_target(config_.integrator, progress_.strain, progress_.strain + 1.0);
+    return start_strain_ + config_.run.warmup_strain;
+  }
+
+  void loop(std::chrono::steady_clock::time_point wall_start) {
+    ProgressReporter reporter(options_.quiet, total_strain_estimate(), progress_.strain - start_strain_);
+    for (;;) {
+      if (progress_.production && progress_.next_frame <= frame_count() &&
+          std::abs(progress_.strain - frame_time(progress_.next_frame)) <= tolerance()) {
+        write_frame();
+        ++progress_.next_frame;
+      }
+      if (progress_.production && progress_.strain >= end_strain() - tolerance()) break;
+      const double before = progress_.strain;
+      const double nc_before = contacts_per_particle();
+      progress_.strain = integrator_->step(*model_, before, *state_, next_target());
+      ++progress_.steps;
+
+      const double gap = model_->min_gap();
+      if (gap < -config_.max_overlap) {
+        write_checkpoint(seconds_since(wall_start), "checkpoint_failed_state.h5");
+        throw OverlapError("overlap of depth " + std::to_string(-gap) + " exceeds lubrication.max_overlap = " +
+                           std::to_string(config_.max_overlap) + " at strain " + std::to_string(progress_.strain) +
+                           " (state written to checkpoint_failed_state.h5; last good checkpoint kept)");
+      }
+      if (progress_.production) {
+        progress_.contacts_integral += nc_before * (progress_.strain - before);
+        progress_.min_gap_production = std::min(progress_.min_gap_production, gap);
+      } else {
+        detector_->add(before, progress_.strain, nc_before);
+        if (config_.run.auto_warmup) {
+          if (detector_->steady_at()) {
+            begin_production(progress_.strain);
+          } else if (progress_.strain - start_strain_ > config_.run.max_warmup_strain) {
+            throw std::runtime_error("steady state not reached within run.max_warmup_strain = " +
+                                     std::to_string(config_.run.max_warmup_strain) +
+                                     " (window means of N_c: " + nlohmann::json(detector_->window_means()).dump() + ")");
+          }
+        } else if (progress_.strain >= start_strain_ + config_.run.warmup_strain - tolerance()) {
+          begin_production(start_strain_ + config_.run.warmup_strain);
+        }
+      }
+      if (progress_.strain >= progress_.next_checkpoint - tolerance()) {
+        write_checkpoint(seconds_since(wall_start));
+        while (progress_.next_checkpoint <= progress_.strain + tolerance())
+          progress_.next_checkpoint += config_.run.checkpoint_interval;
+      }
+      if (const int signal = stop_signal.load()) {
+        write_checkpoint(seconds_since(wall_start));
+        throw Interrupted(signal, "stopped by signal " + std::to_string(signal) + " at strain " +
+                                      std::to_string(progress_.strain) + " after writing " + path("checkpoint.h5") +
+                                      " (continue with --resume)");
+      }
+      reporter.update(progress_.strain - start_strain_, phase_text());
+    }
+    writer_->flush();
+    reporter.finish(progress_.strain - start_strain_, "done");
+  }
+
+  double total_strain_estimate() const {
+    const double warmup = config_.run.auto_warmup ? 0.0 : config_.run.warmup_strain;
+    return warmup + config_.run.strain;
+  }
+
+  std::string phase_text() const {
+    char text[96];
+    std::snprintf(text, sizeof text, "%s  Nc %.3f", progress_.production ? "production" : "warm-up",
+                  contacts_per_particle());
+    return text;
+  }
+
+  void write_frame() {
+    model_->velocities(progress_.strain, state_->data(), frame_velocities_->data());
+    std::vector<double> angular(3 * static_cast<std::size_t>(particles_));
+    double uy_sum = 0, uy_square = 0, w_sum = 0, w_square = 0;
+    for (int p = 0; p < particles_; ++p) {
+      const Vec3 w = model_->angular_velocity(p);
       for (int a = 0; a < 3; ++a) angular[3 * p + a] = w[a];
+      const double uy = frame_velocities_->data()[3 * p + 1];
+      const double wz = w.z() - geometry::imposed_rotation().z();
+      uy_sum += uy;
+      uy_square += uy * uy;
+      w_sum += wz;
+      w_square += wz * wz;
     }
     io::FrameData frame;
-    frame.step = step;
-    frame.strain = strain;
-    frame.positions = state.span();
-    if (config.output.velocities) {
-      frame.velocities = frame_velocities.span();
+    frame.step = progress_.steps;
+    frame.strain = progress_.strain;
+    frame.positions = state_->span();
+    if (config_.output.velocities) {
+      frame.velocities = frame_velocities_->span();
       frame.angular_velocities = angular;
     }
     frame.contacts_per_particle = contacts_per_particle();
-    frame.gap_floor_uses = model.counters().gap_floor_uses;
-    writer->write_frame(frame);
-  };
-
-  std::int64_t next_frame = 0;
-  std::int64_t steps = 0;
-  for (;;) {
-    if (next_frame <= frame_count && std::abs(strain - frame_time(next_frame)) <= tolerance) {
-      write_frame(steps);
-      ++next_frame;
+    frame.gap_floor_uses = model_->counters().gap_floor_uses;
+    frame.sigma2_uy = uy_square / particles_ - (uy_sum / particles_) * (uy_sum / particles_);
+    frame.sigma2_omega = w_square / particles_ - (w_sum / particles_) * (w_sum / particles_);
+    std::vector<std::int64_t> pairs;
+    std::vector<double> springs, slips, gaps;
+    if (config_.output.contacts) {
+      for (const auto& c : model_->contact_list(progress_.strain, state_->data())) {
+        pairs.insert(pairs.end(), {c.i, c.j});
+        springs.insert(springs.end(), {c.spring.x(), c.spring.y(), c.spring.z()});
+        slips.insert(slips.end(), {c.surface_velocity.x(), c.surface_velocity.y(), c.surface_velocity.z()});
+        gaps.push_back(c.gap);
+      }
+      frame.contact_pairs = pairs;
+      frame.contact_springs = springs;
+      frame.contact_surface_velocities = slips;
+      frame.contact_gaps = gaps;
     }
-    if (strain >= end - tolerance) break;
-    const double target = strain < production_start - tolerance ? production_start
-                                                                 : frame_time(next_frame);
-    const double before = strain;
-    const double nc_before = contacts_per_particle();
-    strain = integrator->step(model, strain, state, target);
-    ++steps;
-
-    const double gap = model.min_gap();
-    if (gap < -config.max_overlap)
-      throw OverlapError("overlap of depth " + std::to_string(-gap) + " exceeds lubrication.max_overlap = " +
-                         std::to_string(config.max_overlap) + " at strain " + std::to_string(strain));
-    if (before >= production_start - tolerance) {
-      contacts_integral += nc_before * (strain - before);
-      min_gap_production = std::min(min_gap_production, gap);
-    }
-    progress.update(strain - start, "Nc " + std::to_string(contacts_per_particle()));
+    writer_->write_frame(frame);
+    progress_.frames = writer_->frames();
   }
-  writer->flush();
-  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
-  progress.finish(end - start, "done");
 
-  const auto& counters = model.counters();
-  const double simulated = end - start;
-  nlohmann::json summary = {
-      {"lubdyn_version", kVersion},
-      {"N", particles},
-      {"volume_fraction", volume_fraction},
-      {"box_length", box_length},
-      {"strain", config.run.strain},
-      {"warmup_strain", config.run.warmup_strain},
-      {"final_strain", strain},
-      {"steps", steps},
-      {"integrator", integrator->name()},
-      {"integrator_statistics", integrator_statistics(*integrator)},
-      {"integrator_config", config.resolved.at("integrator")},
-      {"solver", mobility::to_string(config.model.solver.kind)},
-      {"threads", options.threads},
-      {"frames", writer->frames()},
-      {"contacts_per_particle_mean", config.run.strain > 0 ? contacts_integral / config.run.strain : 0.0},
-      {"mobility_solves", counters.mobility_solves},
-      {"cg_iterations", counters.cg_iterations},
-      {"gap_floor_uses", counters.gap_floor_uses},
-      {"contact_onsets", counters.contact_onsets},
-      {"contact_losses", counters.contact_losses},
-      {"cutoff_crossings_located", counters.cutoff_crossings},
-      {"neighbour_list_builds", model.neighbour_list().builds()},
-      {"placement_radius", placement_radius},
-      {"overlap_removal_sweeps", overlap_sweeps},
-      {"initial_min_gap", initial_min_gap},
-      {"min_gap_production", std::isfinite(min_gap_production) ? nlohmann::json(min_gap_production) : nlohmann::json(nullptr)},
-      {"wall_seconds", wall},
-      {"strain_per_second", simulated / wall},
-      {"seconds_per_strain", wall / simulated},
-  };
-  io::write_json_atomically((std::filesystem::path(dir) / "summary.json").string(), summary);
-  return summary;
+  nlohmann::json progress_json(double wall) const {
+    return {{"steps", progress_.steps},
+            {"next_frame", progress_.next_frame},
+            {"frames", progress_.frames},
+            {"production", progress_.production},
+            {"production_start", progress_.production_start},
+            {"contacts_integral", progress_.contacts_integral},
+            {"min_gap_production", std::isfinite(progress_.min_gap_production) ? nlohmann::json(progress_.min_gap_production)
+                                                                                : nlohmann::json(nullptr)},
+            {"next_checkpoint", progress_.next_checkpoint},
+            {"wall_seconds", progress_.wall_before + wall},
+            {"segments", progress_.segments}};
+  }
+
+  void write_checkpoint(double wall, const char* name = "checkpoint.h5") {
+    writer_->flush();
+    io::Checkpoint c;
+    c.meta = {{"lubdyn_version", kVersion},
+              {"config", config_.resolved},
+              {"N", particles_},
+              {"strain", progress_.strain},
+              {"start_strain", start_strain_},
+              {"volume_fraction", volume_fraction_},
+              {"placement_radius", placement_radius_},
+              {"overlap_removal_sweeps", overlap_sweeps_},
+              {"initial_min_gap", initial_min_gap_},
+              {"progress", progress_json(wall)},
+              {"steady_state", detector_->to_json()}};
+    c.positions.assign(state_->data(), state_->data() + state_->size());
+    c.model = model_->snapshot();
+    c.integrator = integrator_->snapshot();
+    io::write_checkpoint(path(name), c);
+  }
+
+  nlohmann::json finish(double wall) {
+    const auto& counters = model_->counters();
+    const double total_wall = progress_.wall_before + wall;
+    const double simulated = progress_.strain - start_strain_;
+    const auto steady = detector_->steady_at();
+    nlohmann::json summary = {
+        {"lubdyn_version", kVersion},
+        {"N", particles_},
+        {"volume_fraction", volume_fraction_},
+        {"box_length", config_.particles.box_length},
+        {"strain", config_.run.strain},
+        {"warmup_strain", progress_.production_start - start_strain_},
+        {"warmup", config_.run.auto_warmup ? "auto" : "fixed"},
+        {"steady_state_strain", steady ? nlohmann::json(*steady - start_strain_) : nlohmann::json(nullptr)},
+        {"warmup_window_means_Nc", detector_->window_means()},
+        {"final_strain", progress_.strain},
+        {"steps", progress_.steps},
+        {"integrator", integrator_->name()},
+        {"integrator_statistics", integrator_statistics(*integrator_)},
+        {"integrator_config", config_.resolved.at("integrator")},
+        {"solver", mobility::to_string(config_.model.solver.kind)},
+        {"threads", options_.threads},
+        {"frames", writer_->frames()},
+        {"contacts_per_particle_mean", config_.run.strain > 0 ? progress_.contacts_integral / config_.run.strain : 0.0},
+        {"mobility_solves", counters.mobility_solves},
+        {"cg_iterations", counters.cg_iterations},
+        {"gap_floor_uses", counters.gap_floor_uses},
+        {"contact_onsets", counters.contact_onsets},
+        {"contact_losses", counters.contact_losses},
+        {"cutoff_crossings_located", counters.cutoff_crossings},
+        {"neighbour_list_builds", model_->neighbour_list().builds()},
+        {"placement_radius", placement_radius_},
+        {"overlap_removal_sweeps", overlap_sweeps_},
+        {"initial_min_gap", initial_min_gap_},
+        {"min_gap_production", std::isfinite(progress_.min_gap_production) ? nlohmann::json(progress_.min_gap_production)
+                                                                            : nlohmann::json(nullptr)},
+        {"segments", progress_.segments},
+        {"wall_seconds", total_wall},
+        {"strain_per_second", simulated / total_wall},
+        {"seconds_per_strain", total_wall / simulated},
+    };
+    io::write_json_atomically(path("summary.json"), summary);
+    return summary;
+  }
+
+  const io::RunConfig& config_;
+  RunOptions options_;
+  std::string dir_;
+  integrators::SundialsContext context_;
+  std::optional<model::SuspensionModel> model_;
+  std::optional<integrators::StateVector> state_, frame_velocities_;
+  std::unique_ptr<integrators::Integrator> integrator_;
+  std::unique_ptr<io::TrajectoryWriter> writer_;
+  io::TrajectoryLayout layout_;
+  std::optional<SteadyStateDetector> detector_;
+  Progress progress_;
+  int particles_ = 0;
+  double volume_fraction_ = 0.0, placement_radius_ = 1.0, initial_min_gap_ = 0.0, start_strain_ = 0.0;
+  int overlap_sweeps_ = 0;
+};
+
+}  // namespace
+
+nlohmann::json run_simulation(const io::RunConfig& config, const RunOptions& options) {
+  RunDriver driver(config, options);
+  return driver.run();
 }
 
 }  // namespace lubdyn::simulation

@@ -53,6 +53,13 @@ class NeighbourList {
 
   void build(const ShearBox& box, std::span<const double> positions, double strain);
 
+  /// Reference configuration of the current list (for checkpoints) and its restoration:
+  /// rebuilding from the same reference gives the same pairs, hence the same matrix pattern.
+  const std::vector<double>& reference_positions() const { return reference_; }
+  double reference_strain() const { return reference_strain_; }
+  void restore(const ShearBox& box, std::span<const double> reference, double reference_strain,
+               std::int64_t builds);
+
   const std::vector<NeighbourPair>& pairs() const { return pairs_; }
   bool built() const { return !reference_.empty(); }
   std::int64_t builds() const { return builds_; }

@@ -19,6 +19,8 @@ class AdamsBashforth4 final : public Integrator {
   double step(DynamicsModel& model, double strain, StateVector& state, double target) override;
   const StateVector& last_velocities() const override { return *history_[0]; }
   IntegratorStats stats() const override { return stats_; }
+  IntegratorSnapshot snapshot() const override;
+  void restore(const IntegratorSnapshot& snapshot) override;
   std::string name() const override { return "ab4"; }
   double dt() const { return dt_; }
   /// Number of past derivatives held (0–4); below 4 the next step is an RK4 start-up step.

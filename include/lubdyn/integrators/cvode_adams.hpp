@@ -48,6 +48,10 @@ class CvodeAdams final : public Integrator {
   double step(DynamicsModel& model, double strain, StateVector& state, double target) override;
   const StateVector& last_velocities() const override { return velocities_; }
   IntegratorStats stats() const override;
+  /// CVODE's history is not restored: a resumed run restarts the method at order 1 from the
+  /// checkpointed state (so it agrees to the tolerance, not bit for bit). Counters are kept.
+  IntegratorSnapshot snapshot() const override;
+  void restore(const IntegratorSnapshot& snapshot) override;
   std::string name() const override { return "cvode"; }
   CvodeStats cvode_stats() const;
   double last_step_size() const;

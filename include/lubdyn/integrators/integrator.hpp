@@ -3,11 +3,20 @@
 #include <cstdint>
 #include <functional>
 #include <string>
+#include <vector>
 
 #include "lubdyn/integrators/dynamics_model.hpp"
 #include "lubdyn/integrators/state_vector.hpp"
 
 namespace lubdyn::integrators {
+
+/// What an integrator needs to continue exactly where it stopped (checkpoints).
+struct IntegratorSnapshot {
+  std::string kind;
+  std::vector<std::vector<double>> vectors;
+  std::vector<double> reals;
+  std::vector<std::int64_t> integers;
+};
 
 struct IntegratorStats {
   std::int64_t steps = 0;
@@ -29,6 +38,9 @@ class Integrator {
   /// Velocities dx/dγ at the start of the most recent step (from begin_step).
   virtual const StateVector& last_velocities() const = 0;
   virtual IntegratorStats stats() const = 0;
+  virtual IntegratorSnapshot snapshot() const = 0;
+  /// Restore a snapshot of the same kind and state size (throws otherwise).
+  virtual void restore(const IntegratorSnapshot& snapshot) = 0;
   virtual std::string name() const = 0;
 
  protected:

@@ -17,6 +17,14 @@ struct FrameData {
   std::span<const double> angular_velocities;  // 3N, or empty
   double contacts_per_particle = 0.0;
   std::int64_t gap_floor_uses = 0;  // cumulative
+  double sigma2_uy = 0.0;           // variance of U_y over particles
+  double sigma2_omega = 0.0;        // variance of Ω_z − Ω∞_z over particles
+  // Contact list (written when TrajectoryLayout::contacts): pairs (i, j), spring ξ,
+  // relative surface velocity ΔU_t at this frame, gap h.
+  std::span<const std::int64_t> contact_pairs;  // 2 per contact
+  std::span<const double> contact_springs;      // 3 per contact
+  std::span<const double> contact_surface_velocities;  // 3 per contact
+  std::span<const double> contact_gaps;         // 1 per contact
 };
 
 class TrajectoryWriter {
@@ -32,12 +40,19 @@ struct TrajectoryLayout {
   int particles = 0;
   double box_length = 0.0;  // 0: unbounded
   bool velocities = true;
+  bool contacts = false;
   nlohmann::json parameters;  // the resolved config, stored under /parameters
 };
 
 /// Create (truncate) an H5MD 1.1 file: /h5md, /particles/all/{box, position, velocity,
-/// angular_velocity}, /observables, /parameters.
+/// angular_velocity}, /observables, /parameters (and /contacts when asked for).
 std::unique_ptr<TrajectoryWriter> create_h5md_writer(const std::string& path,
                                                      const TrajectoryLayout& layout);
+
+/// Reopen a file written by create_h5md_writer and cut every series back to its first
+/// `keep_frames` frames (resume from a checkpoint taken when that many were written).
+std::unique_ptr<TrajectoryWriter> reopen_h5md_writer(const std::string& path,
+                                                     const TrajectoryLayout& layout,
+                                                     std::int64_t keep_frames);
 
 }  // namespace lubdyn::io

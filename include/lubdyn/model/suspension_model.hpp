@@ -58,6 +58,21 @@ struct ModelCounters {
   std::int64_t cutoff_crossings = 0;  // located by events (CVODE)
 };
 
+/// Everything of the model's state that is not in the integrator state (checkpoints).
+struct ModelSnapshot {
+  struct ContactRecord {
+    int i, j;
+    Vec3 spring;
+    int regime;  // physics::FrictionRegime as int
+  };
+  std::vector<ContactRecord> contacts;  // sorted by (i, j)
+  ModelCounters counters;
+  std::vector<double> neighbour_reference;
+  double neighbour_reference_strain = 0.0;
+  std::int64_t neighbour_builds = 0;
+  std::vector<double> last_solution;  // warm start of iterative solvers
+};
+
 /// NaN/Inf in the state or the solution: the run cannot go on.
 class NumericalFault : public std::runtime_error {
  public:
@@ -83,6 +98,11 @@ class SuspensionModel final : public integrators::DynamicsModel {
 
   /// Register every pair in contact at (strain, x) with a zero spring (start of a run).
   void initialize_contacts(double strain, const double* x);
+  ModelSnapshot snapshot() const;
+  /// Restore a snapshot taken from a model with the same box, N and parameters. The next
+  /// evaluation then reproduces the original run bit for bit (direct solvers and CG).
+  void restore(const ModelSnapshot& snapshot);
+
   /// Set the spring of contact (i, j), registering it if needed (restart; tests).
   void set_contact_spring(int i, int j, const Vec3& spring);
 
@@ -101,6 +121,9 @@ class SuspensionModel final : public integrators::DynamicsModel {
   double min_gap() const { return min_gap_; }
   /// Contacts registered at the last step boundary.
   const std::unordered_map<std::uint64_t, Contact>& contacts() const { return contacts_; }
+  /// The registered contacts sorted by (i, j), with gap, normal and ΔU_t evaluated at
+  /// (strain, x) from the most recent solve (call velocities() at that state first).
+  std::vector<Contact> contact_list(double strain, const double* x) const;
   const ModelCounters& counters() const { return counters_; }
 
  private:
@@ -110,6 +133,8 @@ class SuspensionModel final : public integrators::DynamicsModel {
     double gap;
   };
   PairGeometry pair_geometry(int i, int j, const double* x, double strain) const;
+  /// Gap, normal, |F_n| and ΔU_t of contact c at (strain, x) from the latest solve.
+  void update_kinematics(Contact& c, double strain, const double* x) const;
   void ensure_neighbour_list(double strain, const double* x);
   void evaluate(double strain, const double* x, double* dxdt);
   /// Add every listed pair with h ≤ 2ε that is not yet a contact, with ξ = 0. Returns how many.

@@ -1,6 +1,6 @@
 #pragma once
-// Plain progress lines on stderr: strain, rate and estimated time left, at most every few
-// seconds.
+// Progress on stderr: on a terminal a live bar redrawn in place (strain, strain/s, ETA,
+// phase, contacts per particle); otherwise a plain log line every 30 s. Quiet: nothing.
 #include <chrono>
 #include <string>
 
@@ -8,16 +8,16 @@ namespace lubdyn::simulation {
 
 class ProgressReporter {
  public:
-  ProgressReporter(bool quiet, double total_strain, double interval_seconds = 5.0);
-  /// `done`: strain covered so far out of the total; `detail`: extra text for the line.
+  /// `total`: strain the run will cover (0 if unknown); `done_before`: strain already
+  /// covered by earlier segments of a resumed run (excluded from the rate).
+  ProgressReporter(bool quiet, double total, double done_before = 0.0);
   void update(double done, const std::string& detail);
   void finish(double done, const std::string& detail);
 
  private:
-  void print(double done, const std::string& detail);
-  bool quiet_;
-  double total_;
-  double interval_;
+  void print(double done, const std::string& detail, bool final);
+  bool quiet_, terminal_;
+  double total_, done_before_, interval_;
   std::chrono::steady_clock::time_point start_, last_;
 };
 

@@ -1,5 +1,6 @@
 #pragma once
-// `lubdyn run`: initial state → shear with the chosen integrator → trajectory and summary.
+// `lubdyn run`: initial state (or checkpoint) → warm-up → production with frames and
+// checkpoints → summary. summary.json is written last and marks a finished run.
 #include <stdexcept>
 #include <string>
 
@@ -15,14 +16,25 @@ class OverlapError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+/// The run stopped on SIGTERM/SIGINT after writing a checkpoint; `signal()` is the number.
+class Interrupted : public std::runtime_error {
+ public:
+  Interrupted(int signal, const std::string& what) : std::runtime_error(what), signal_(signal) {}
+  int signal() const { return signal_; }
+
+ private:
+  int signal_;
+};
+
 struct RunOptions {
   std::string output_dir;  // already prepared
   bool quiet = false;
+  bool resume = false;     // continue from output_dir/checkpoint.h5
   int threads = 1;
 };
 
-/// Run the simulation; writes DIR/trajectory.h5 and returns the summary (also written to
-/// DIR/summary.json, last, as the completion marker of the run).
+/// Run the simulation; writes DIR/trajectory.h5, DIR/checkpoint.h5 and returns the summary
+/// (also written to DIR/summary.json, last).
 nlohmann::json run_simulation(const io::RunConfig& config, const RunOptions& options);
 
 }  // namespace lubdyn::simulation

@@ -1,0 +1,208 @@
+// Checkpoint and restart through the CLI: a run killed (SIGKILL) or stopped (SIGTERM) and
+// then continued with --resume gives the same frames as an uninterrupted run — bit for bit
+// with AB4 on one thread, to the tolerance with CVODE; the H5MD layout read back with the
+// HDF5 API; and a resume with a changed config is refused.
+#include <gtest/gtest.h>
+#include <hdf5.h>
+#include <signal.h>
+#include <spawn.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <cmath>
+#include <fstream>
+#include <thread>
+
+#include <nlohmann/json.hpp>
+
+#include "cli_helpers.hpp"
+
+extern char** environ;
+
+namespace lubdyn {
+namespace {
+
+namespace fs = std::filesystem;
+
+nlohmann::json config_for(const fs::path& out, const nlohmann::json& integrator) {
+  return {{"particles", {{"volume_fraction", 0.3}, {"box_length", 11.2}, {"seed", 2}}},
+          {"contact", {{"roughness", 0.002}, {"friction", 0.5}}},
+          {"integrator", integrator},
+          {"run", {{"warmup_strain", 0.1}, {"strain", 0.5}, {"sample_interval", 0.05}, {"checkpoint_interval", 0.1}}},
+          {"output", {{"dir", out.string()}, {"contacts", true}}}};
+}
+
+std::vector<double> read_all(const fs::path& file, const char* dataset) {
+  const hid_t f = H5Fopen(file.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
+  EXPECT_GE(f, 0) << file;
+  const hid_t d = H5Dopen2(f, dataset, H5P_DEFAULT);
+  const hid_t s = H5Dget_space(d);
+  const hssize_t n = H5Sget_simple_extent_npoints(s);
+  std::vector<double> v(static_cast<std::size_t>(n));
+  H5Dread(d, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, v.data());
+  H5Sclose(s);
+  H5Dclose(d);
+  H5Fclose(f);
+  return v;
+}
+
+/// Start lubdyn on `config`, wait until `trigger` exists, then send `sig`; returns the status.
+int run_and_signal(const fs::path& config, const fs::path& trigger, int sig) {
+  const std::string exe = LUBDYN_EXECUTABLE;
+  std::vector<std::string> args = {exe, "run", "--quiet", config.string()};
+  std::vector<char*> argv;
+  for (auto& a : args) argv.push_back(a.data());
+  argv.push_back(nullptr);
+  pid_t pid;
+  if (posix_spawn(&pid, exe.c_str(), nullptr, nullptr, argv.data(), environ) != 0) return -1;
+  const auto give_up = std::chrono::steady_clock::now() + std::chrono::seconds(120);
+  int status = 0;
+  while (!fs::exists(trigger) && std::chrono::steady_clock::now() < give_up) {
+    if (waitpid(pid, &status, WNOHANG) == pid) return -2;  // finished before the trigger
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  }
+  std::this_thread::sleep_for(std::chrono::milliseconds(150));  // land somewhere mid-segment
+  kill(pid, sig);
+  waitpid(pid, &status, 0);
+  return status;
+}
+
+class Restart : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    base_ = testing::scratch_directory("restart");
+    testing::write_text(base_ / "u.json", config_for(base_ / "uninterrupted", {{"kind", "ab4"}, {"dt", 2e-4}}).dump());
+    const auto r = testing::run_lubdyn("run --quiet " + (base_ / "u.json").string(), base_);
+    ASSERT_EQ(r.status, 0) << r.err;
+  }
+  static fs::path base_;
+};
+fs::path Restart::base_;
+
+TEST_F(Restart, SigkillThenResumeIsBitwiseIdentical) {
+  const fs::path out = base_ / "killed";
+  testing::write_text(base_ / "k.json", config_for(out, {{"kind", "ab4"}, {"dt", 2e-4}}).dump());
+  const int status = run_and_signal(base_ / "k.json", out / "checkpoint.h5.prev", SIGKILL);
+  ASSERT_TRUE(WIFSIGNALED(status) && WTERMSIG(status) == SIGKILL) << status;
+  EXPECT_FALSE(fs::exists(out / "summary.json"));
+  // The killed trajectory is readable and holds its committed frames.
+  EXPECT_FALSE(read_all(out / "trajectory.h5", "/particles/all/position/time").empty());
+  const auto r = testing::run_lubdyn("run --quiet --resume " + (base_ / "k.json").string(), base_);
+  ASSERT_EQ(r.status, 0) << r.err;
+  for (const char* set : {"/particles/all/position/value", "/particles/all/velocity/value",
+                          "/particles/all/angular_velocity/value", "/observables/contacts_per_particle/value",
+                          "/contacts/spring", "/particles/all/position/time"}) {
+    const auto a = read_all(base_ / "uninterrupted" / "trajectory.h5", set);
+    const auto b = read_all(out / "trajectory.h5", set);
+    ASSERT_EQ(a.size(), b.size()) << set;
+    EXPECT_TRUE(a == b) << set << " differs after resume";
+  }
+  std::ifstream s1(base_ / "uninterrupted" / "summary.json"), s2(out / "summary.json");
+  const auto j1 = nlohmann::json::parse(s1), j2 = nlohmann::json::parse(s2);
+  EXPECT_EQ(j1.at("mobility_solves"), j2.at("mobility_solves"));
+  EXPECT_EQ(j1.at("contacts_per_particle_mean"), j2.at("contacts_per_particle_mean"));
+  EXPECT_EQ(j2.at("segments").get<int>(), 2);
+}
+
+TEST_F(Restart, SigtermWritesCheckpointAndExitsNonZero) {
+  const fs::path out = base_ / "terminated";
+  testing::write_text(base_ / "t.json", config_for(out, {{"kind", "ab4"}, {"dt", 2e-4}}).dump());
+  const int status = run_and_signal(base_ / "t.json", out / "checkpoint.h5", SIGTERM);
+  ASSERT_TRUE(WIFEXITED(status)) << status;
+  EXPECT_EQ(WEXITSTATUS(status), 128 + SIGTERM);
+  EXPECT_FALSE(fs::exists(out / "summary.json"));
+  const auto r = testing::run_lubdyn("run --quiet --resume " + (base_ / "t.json").string(), base_);
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_TRUE(read_all(base_ / "uninterrupted" / "trajectory.h5", "/particles/all/position/value") ==
+              read_all(out / "trajectory.h5", "/particles/all/position/value"));
+}
+
+// CVODE's history is not in the checkpoint: the resumed run restarts the method, so the
+// frames agree to the integration error, not bit for bit. That error is measured here as the
+// difference between uninterrupted runs at rtol 1e-8 (the default) and 1e-9; the resumed run
+// must stay within 3 times it.
+TEST_F(Restart, CvodeResumeAgreesWithinTolerance) {
+  const nlohmann::json cvode = {{"kind", "cvode"}}, tighter = {{"kind", "cvode"}, {"rtol", 1e-9}};
+  testing::write_text(base_ / "cu.json", config_for(base_ / "cvode_u", cvode).dump());
+  ASSERT_EQ(testing::run_lubdyn("run --quiet " + (base_ / "cu.json").string(), base_).status, 0);
+  testing::write_text(base_ / "c9.json", config_for(base_ / "cvode_9", tighter).dump());
+  ASSERT_EQ(testing::run_lubdyn("run --quiet " + (base_ / "c9.json").string(), base_).status, 0);
+  const fs::path out = base_ / "cvode_k";
+  testing::write_text(base_ / "ck.json", config_for(out, cvode).dump());
+  const int status = run_and_signal(base_ / "ck.json", out / "checkpoint.h5.prev", SIGKILL);
+  ASSERT_TRUE(WIFSIGNALED(status)) << status;
+  ASSERT_EQ(testing::run_lubdyn("run --quiet --resume " + (base_ / "ck.json").string(), base_).status, 0);
+  const auto a = read_all(base_ / "cvode_u" / "trajectory.h5", "/particles/all/position/value");
+  const auto b = read_all(out / "trajectory.h5", "/particles/all/position/value");
+  const auto c = read_all(base_ / "cvode_9" / "trajectory.h5", "/particles/all/position/value");
+  ASSERT_EQ(a.size(), b.size());
+  ASSERT_EQ(a.size(), c.size());
+  double resumed = 0, integration = 0;
+  for (std::size_t k = 0; k < a.size(); ++k) {
+    resumed = std::max(resumed, std::abs(a[k] - b[k]));
+    integration = std::max(integration, std::abs(a[k] - c[k]));
+  }
+  EXPECT_GT(resumed, 0.0);  // not bitwise: the method restarted
+  EXPECT_LT(resumed, 3.0 * integration + 1e-9) << "integration error " << integration;
+}
+
+TEST_F(Restart, ResumeWithChangedConfigOrWithoutCheckpointIsRefused) {
+  auto changed = config_for(base_ / "uninterrupted", {{"kind", "ab4"}, {"dt", 2e-4}});
+  changed["contact"]["friction"] = 0.4;
+  testing::write_text(base_ / "changed.json", changed.dump());
+  const auto r = testing::run_lubdyn("run --quiet --resume " + (base_ / "changed.json").string(), base_);
+  EXPECT_NE(r.status, 0);
+  EXPECT_NE(r.err.find("different config"), std::string::npos) << r.err;
+  testing::write_text(base_ / "none.json", config_for(base_ / "nothing_here", {{"kind", "ab4"}, {"dt", 2e-4}}).dump());
+  const auto n = testing::run_lubdyn("run --quiet --resume " + (base_ / "none.json").string(), base_);
+  EXPECT_NE(n.status, 0);
+  EXPECT_NE(n.err.find("no checkpoint to resume from"), std::string::npos) << n.err;
+}
+
+// The H5MD 1.1 layout, read back with the HDF5 API.
+TEST_F(Restart, H5mdLayout) {
+  const fs::path file = base_ / "uninterrupted" / "trajectory.h5";
+  const hid_t f = H5Fopen(file.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
+  ASSERT_GE(f, 0);
+  int version[2] = {0, 0};
+  const hid_t h5md = H5Gopen2(f, "/h5md", H5P_DEFAULT);
+  const hid_t attr = H5Aopen(h5md, "version", H5P_DEFAULT);
+  H5Aread(attr, H5T_NATIVE_INT, version);
+  EXPECT_EQ(version[0], 1);
+  EXPECT_EQ(version[1], 1);
+  EXPECT_GT(H5Lexists(h5md, "creator", H5P_DEFAULT), 0);
+  EXPECT_GT(H5Aexists(h5md, "lubdyn_committed_frames"), 0);
+  H5Aclose(attr);
+  H5Gclose(h5md);
+  for (const char* path : {"/particles/all/box/edges/value", "/particles/all/position/step",
+                           "/particles/all/position/time", "/particles/all/position/value",
+                           "/particles/all/velocity/value", "/particles/all/angular_velocity/value",
+                           "/observables/contacts_per_particle/value", "/observables/gap_floor_uses/value",
+                           "/observables/sigma2_Uy/value", "/observables/sigma2_Omega/value",
+                           "/observables/lees_edwards_offset/value", "/contacts/pair", "/contacts/spring"})
+    EXPECT_GT(H5Lexists(f, path, H5P_DEFAULT) > 0 || H5Oexists_by_name(f, path, H5P_DEFAULT) > 0, 0) << path;
+  const hid_t d = H5Dopen2(f, "/particles/all/position/value", H5P_DEFAULT);
+  const hid_t s = H5Dget_space(d);
+  hsize_t dims[3];
+  ASSERT_EQ(H5Sget_simple_extent_ndims(s), 3);
+  H5Sget_simple_extent_dims(s, dims, nullptr);
+  EXPECT_EQ(dims[0], 11u);  // production strain 0.5 sampled every 0.05, both ends
+  EXPECT_EQ(dims[2], 3u);
+  const hid_t b = H5Gopen2(f, "/particles/all/box", H5P_DEFAULT);
+  EXPECT_GT(H5Aexists(b, "boundary"), 0);
+  EXPECT_GT(H5Aexists(b, "dimension"), 0);
+  const hid_t p = H5Gopen2(f, "/parameters", H5P_DEFAULT);
+  EXPECT_GT(H5Aexists(p, "config_json"), 0);
+  H5Gclose(p);
+  H5Gclose(b);
+  H5Sclose(s);
+  H5Dclose(d);
+  H5Fclose(f);
+  const auto times = read_all(file, "/particles/all/position/time");
+  EXPECT_NEAR(times.front(), 0.1, 1e-12);  // first frame at the end of the warm-up
+  EXPECT_NEAR(times.back(), 0.6, 1e-12);
+}
+
+}  // namespace
+}  // namespace lubdyn
