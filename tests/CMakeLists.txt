@@ -21,3 +21,25 @@ include(GoogleTest)
 # One OpenMP/OpenBLAS thread: Debian's CHOLMOD otherwise oversubscribes 2 cores (NOTES.md).
 gtest_discover_tests(lubdyn_unit_tests
   PROPERTIES ENVIRONMENT "OMP_THREAD_LIMIT=1;OPENBLAS_NUM_THREADS=1")
+
+# The trajectory opens in h5py and MDAnalysis (Debian's /usr/bin/python3 packages).
+add_test(NAME h5md_readers
+  COMMAND bash -c "set -e; d=$(mktemp -d); \
+printf '%s' '{\"particles\": {\"count\": 30, \"box_length\": 8.0}, \"contact\": {\"roughness\": 0.002, \"friction\": 0.5}, \"run\": {\"strain\": 0.02, \"sample_interval\": 0.005}, \"output\": {\"dir\": \"'$d/out'\"}}' > $d/c.json; \
+$<TARGET_FILE:lubdyn> run --quiet $d/c.json; \
+/usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_h5md_readers.py $d/out/trajectory.h5 30 5; rm -rf $d")
+set_tests_properties(h5md_readers PROPERTIES ENVIRONMENT "OMP_THREAD_LIMIT=1;OPENBLAS_NUM_THREADS=1")
+
+# Every committed config validates (lubdyn run/pair --check).
+file(GLOB _run_configs ${PROJECT_SOURCE_DIR}/configs/*.json ${PROJECT_SOURCE_DIR}/configs/paper/*.json
+     ${PROJECT_SOURCE_DIR}/bench/configs/*.json ${PROJECT_SOURCE_DIR}/validation/adaptive/make_initial_state.json
+     ${PROJECT_SOURCE_DIR}/validation/steady_state/*.json)
+foreach(_c IN LISTS _run_configs)
+  file(RELATIVE_PATH _name ${PROJECT_SOURCE_DIR} ${_c})
+  add_test(NAME "config_check:${_name}" COMMAND lubdyn run --check ${_c} WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+endforeach()
+file(GLOB _pair_configs ${PROJECT_SOURCE_DIR}/validation/pair/configs/*.json)
+foreach(_c IN LISTS _pair_configs)
+  file(RELATIVE_PATH _name ${PROJECT_SOURCE_DIR} ${_c})
+  add_test(NAME "config_check:${_name}" COMMAND lubdyn pair --check ${_c})
+endforeach()

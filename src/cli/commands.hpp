@@ -10,6 +10,7 @@ struct RunArguments {
   bool resume = false;
   bool force = false;
   bool quiet = false;
+  bool check = false;
   int threads = 1;
 };
 
@@ -18,6 +19,7 @@ struct PairArguments {
   std::string out;
   bool force = false;
   bool quiet = false;
+  bool check = false;
 };
 
 int run_command(const RunArguments& args);

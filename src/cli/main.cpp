@@ -24,6 +24,7 @@ int main(int argc, char** argv) {
   run->add_flag("--resume", run_args.resume, "Continue from DIR/checkpoint.h5");
   run->add_flag("--force", run_args.force, "Write into a non-empty output directory");
   run->add_flag("--quiet,-q", run_args.quiet, "No progress lines on stderr");
+  run->add_flag("--check", run_args.check, "Validate the config and exit (nothing is written)");
   run->add_option("--threads", run_args.threads, "Threads for the solver libraries (default 1)")
       ->check(CLI::Range(1, 1024));
 
@@ -33,6 +34,7 @@ int main(int argc, char** argv) {
   pair->add_option("--out", pair_args.out, "Output directory (overrides output.dir)");
   pair->add_flag("--force", pair_args.force, "Write into a non-empty output directory");
   pair->add_flag("--quiet,-q", pair_args.quiet, "No progress lines on stderr");
+  pair->add_flag("--check", pair_args.check, "Validate the config and exit (nothing is written)");
 
   try {
     app.parse(argc, argv);

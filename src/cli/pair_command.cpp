@@ -9,6 +9,10 @@ namespace lubdyn::cli {
 
 int pair_command(const PairArguments& args) {
   io::PairConfig config = io::load_pair_config(args.config);
+  if (args.check) {
+    std::printf("%s: config OK\n", args.config.c_str());
+    return 0;
+  }
   const std::string dir = args.out.empty() ? config.output.dir : args.out;
   io::prepare_output_directory(dir, args.force);
   simulation::PairOptions options;

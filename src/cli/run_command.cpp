@@ -11,6 +11,11 @@ namespace lubdyn::cli {
 int run_command(const RunArguments& args) {
   // Validate everything before touching the output directory.
   io::RunConfig config = io::load_run_config(args.config);
+  if (args.check) {
+    std::printf("%s: config OK (N = %d, phi = %.4f)\n", args.config.c_str(), config.particles.count,
+                config.particles.volume_fraction);
+    return 0;
+  }
   const std::string dir = args.out.empty() ? config.output.dir : args.out;
   config.resolved["output"]["dir"] = dir;
   if (!args.resume) io::prepare_output_directory(dir, args.force);
