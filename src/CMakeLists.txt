@@ -21,6 +21,10 @@ add_library(lubdyn_core
   io/output_files.cpp
   io/h5md_writer.cpp
   io/checkpoint.cpp
+  io/h5md_reader.cpp
+  analysis/diffusion.cpp
+  analysis/trajectory_analysis.cpp
+  analysis/analysis_report.cpp
   simulation/initial_state.cpp
   simulation/progress.cpp
   simulation/steady_state.cpp
@@ -36,6 +40,8 @@ target_link_libraries(lubdyn_core
          SUNDIALS::sunnonlinsolfixedpoint
   PRIVATE SuiteSparse::cholmod SuiteSparse::klu hdf5::hdf5 OpenMP::OpenMP_CXX ${OPENBLAS_LIBRARY})
 
-add_executable(lubdyn cli/main.cpp cli/run_command.cpp cli/pair_command.cpp cli/thread_environment.cpp)
+add_executable(lubdyn cli/main.cpp cli/run_command.cpp cli/pair_command.cpp cli/analyze_command.cpp
+  cli/thread_environment.cpp)
+target_compile_definitions(lubdyn PRIVATE LUBDYN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_compile_options(lubdyn PRIVATE ${LUBDYN_WARNINGS})
 target_link_libraries(lubdyn PRIVATE lubdyn_core CLI11::CLI11)

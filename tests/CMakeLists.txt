@@ -12,6 +12,7 @@ add_executable(lubdyn_unit_tests
   test_initial_state.cpp
   test_steady_state.cpp
   test_restart.cpp
+  test_analysis.cpp
 )
 target_compile_options(lubdyn_unit_tests PRIVATE ${LUBDYN_WARNINGS})
 target_compile_definitions(lubdyn_unit_tests PRIVATE LUBDYN_EXECUTABLE="$<TARGET_FILE:lubdyn>")

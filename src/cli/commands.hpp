@@ -1,6 +1,7 @@
 #pragma once
 // The subcommands behind src/cli/main.cpp.
 #include <string>
+#include <vector>
 
 namespace lubdyn::cli {
 
@@ -22,7 +23,16 @@ struct PairArguments {
   bool check = false;
 };
 
+struct AnalyzeArguments {
+  std::vector<std::string> inputs;
+  std::string out;
+  bool force = false;
+  bool quiet = false;
+  bool no_plots = false;
+};
+
 int run_command(const RunArguments& args);
+int analyze_command(const AnalyzeArguments& args);
 int pair_command(const PairArguments& args);
 
 }  // namespace lubdyn::cli

@@ -8,6 +8,7 @@
 #include "commands.hpp"
 #include "thread_environment.hpp"
 #include "lubdyn/io/config_reader.hpp"
+#include "lubdyn/io/h5md_reader.hpp"
 #include "lubdyn/simulation/run_driver.hpp"
 #include "lubdyn/version.hpp"
 
@@ -36,6 +37,15 @@ int main(int argc, char** argv) {
   pair->add_flag("--quiet,-q", pair_args.quiet, "No progress lines on stderr");
   pair->add_flag("--check", pair_args.check, "Validate the config and exit (nothing is written)");
 
+  lubdyn::cli::AnalyzeArguments analyze_args;
+  CLI::App* analyze = app.add_subcommand("analyze", "Diffusivity, structure and velocity statistics of H5MD trajectories");
+  analyze->add_option("inputs", analyze_args.inputs, "Run directories or H5MD files (several: means and standard errors over runs)")
+      ->required();
+  analyze->add_option("--out", analyze_args.out, "Output directory (default: RUN_DIR/analysis)");
+  analyze->add_flag("--force", analyze_args.force, "Write into a non-empty output directory");
+  analyze->add_flag("--quiet,-q", analyze_args.quiet, "No progress lines on stderr");
+  analyze->add_flag("--no-plots", analyze_args.no_plots, "Write the tables only (no matplotlib)");
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -46,11 +56,15 @@ int main(int argc, char** argv) {
   try {
     if (*run) return lubdyn::cli::run_command(run_args);
     if (*pair) return lubdyn::cli::pair_command(pair_args);
+    if (*analyze) return lubdyn::cli::analyze_command(analyze_args);
   } catch (const lubdyn::simulation::Interrupted& e) {
     std::fprintf(stderr, "lubdyn: %s\n", e.what());
     return 128 + e.signal();
   } catch (const lubdyn::io::ConfigError& e) {
     for (const auto& line : e.lines()) std::fprintf(stderr, "%s\n", line.c_str());
+    return 2;
+  } catch (const lubdyn::io::TrajectoryError& e) {
+    std::fprintf(stderr, "%s\n", e.what());
     return 2;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "lubdyn: error: %s\n", e.what());

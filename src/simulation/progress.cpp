@@ -33,7 +33,10 @@ void ProgressReporter::print(double done, const std::string& detail, bool final)
   const double rate = elapsed > 0.0 ? (done - done_before_) / elapsed : 0.0;
   const double left = rate > 0.0 && total_ > done ? (total_ - done) / rate : 0.0;
   const double fraction = total_ > 0 ? std::clamp(done / total_, 0.0, 1.0) : 0.0;
-  if (terminal_) {
+  if (total_ <= 0.0) {  // auto warm-up: the length is not known yet
+    std::fprintf(stderr, terminal_ ? "\rstrain %.4g  %.3g strain/s  %s   %s" : "lubdyn: strain %.4g  %.3g strain/s  %s%s\n",
+                 done, rate, detail.c_str(), terminal_ && final ? "\n" : "");
+  } else if (terminal_) {
     constexpr int kWidth = 28;
     char bar[kWidth + 1];
     const int filled = static_cast<int>(fraction * kWidth);

@@ -220,6 +220,7 @@ class RunDriver {
         if (config_.run.auto_warmup) {
           if (detector_->steady_at()) {
             begin_production(progress_.strain);
+            reporter.set_total(progress_.strain - start_strain_ + config_.run.strain);
           } else if (progress_.strain - start_strain_ > config_.run.max_warmup_strain) {
             throw std::runtime_error("steady state not reached within run.max_warmup_strain = " +
                                      std::to_string(config_.run.max_warmup_strain) +
@@ -246,9 +247,11 @@ class RunDriver {
     reporter.finish(progress_.strain - start_strain_, "done");
   }
 
+  /// 0 while an auto warm-up has not ended (length unknown).
   double total_strain_estimate() const {
-    const double warmup = config_.run.auto_warmup ? 0.0 : config_.run.warmup_strain;
-    return warmup + config_.run.strain;
+    if (config_.run.auto_warmup)
+      return progress_.production ? progress_.production_start - start_strain_ + config_.run.strain : 0.0;
+    return config_.run.warmup_strain + config_.run.strain;
   }
 
   std::string phase_text() const {

@@ -12,6 +12,8 @@ class ProgressReporter {
   /// covered by earlier segments of a resumed run (excluded from the rate).
   ProgressReporter(bool quiet, double total, double done_before = 0.0);
   void update(double done, const std::string& detail);
+  /// The total became known (auto warm-up ended).
+  void set_total(double total) { total_ = total; }
   void finish(double done, const std::string& detail);
 
  private:

@@ -1,0 +1,123 @@
+#!/usr/bin/python3
+"""Draw the plots of `lubdyn analyze` from the tables it wrote in DIR (the paper's figures
+in parentheses): msd.png (Fig. 3a), pair_correlation.png (Fig. 5), structure_factor.png
+(Figs. 6a, 7), velocity_autocorrelation.png (Fig. 8), omega_histogram.png (Fig. 11a),
+slip_map.png (Fig. 12). Tables that are absent (e.g. no velocities) give no plot."""
+import argparse
+import csv
+import json
+import os
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt
+import numpy as np
+
+
+def table(directory, name):
+    path = os.path.join(directory, name)
+    if not os.path.exists(path):
+        return None
+    with open(path) as f:
+        rows = list(csv.DictReader(f))
+    return {k: np.array([float(r[k]) for r in rows]) for k in rows[0]} if rows else None
+
+
+def save(fig, directory, name, written):
+    fig.tight_layout()
+    fig.savefig(os.path.join(directory, name), dpi=120)
+    plt.close(fig)
+    written.append(name)
+
+
+def main():
+    parser = argparse.ArgumentParser(description=__doc__)
+    parser.add_argument("directory")
+    args = parser.parse_args()
+    d = args.directory
+    with open(os.path.join(d, "analysis.json")) as f:
+        summary = json.load(f)
+    written = []
+
+    msd = table(d, "msd.csv")
+    if msd is not None:
+        fig, ax = plt.subplots(figsize=(5, 4))
+        for run in np.unique(msd["run"]):
+            m = msd["run"] == run
+            ax.loglog(msd["lag"][m], msd["msd_y"][m], "C0-", lw=1, alpha=0.6, label="⟨Δy²⟩" if run == 0 else None)
+            ax.loglog(msd["lag"][m], msd["msd_z"][m], "C1-", lw=1, alpha=0.6, label="⟨Δz²⟩" if run == 0 else None)
+        lag = msd["lag"][msd["run"] == 0]
+        ax.loglog(lag, 2 * summary["D_yy"] * lag, "k--", lw=0.8, label=f"2 D_yy γ, D_yy = {summary['D_yy']:.3g}")
+        ax.axvline(summary["gamma0"], color="0.5", lw=0.8)
+        ax.set_xlabel("strain γ")
+        ax.set_ylabel("mean-squared displacement")
+        ax.legend(fontsize=8)
+        save(fig, d, "msd.png", written)
+
+    g = table(d, "pair_correlation.csv")
+    if g is not None:
+        r = np.unique(g["r_lo"])
+        t = np.unique(g["theta_lo_deg"])
+        grid = g["g"].reshape(len(r), len(t))
+        fig, ax = plt.subplots(figsize=(5.5, 4))
+        mesh = ax.pcolormesh(np.append(t, g["theta_hi_deg"].max()), np.append(r, g["r_hi"].max()), grid,
+                             shading="flat", cmap="viridis", vmin=0, vmax=min(np.nanmax(grid), 4))
+        fig.colorbar(mesh, ax=ax, label="ḡ(r, θ)")
+        ax.set_xlabel("θ about y (degrees)")
+        ax.set_ylabel("r")
+        ax.set_ylim(1.8, g["r_hi"].max())
+        save(fig, d, "pair_correlation.png", written)
+
+    s = table(d, "structure_factor.csv")
+    if s is not None:
+        fig, ax = plt.subplots(figsize=(5, 4))
+        ax.plot(s["wavelength"], s["S"], "o-")
+        ax.axvline(2.0, color="0.5", lw=0.8)
+        ax.set_xscale("log")
+        ax.set_xlabel("λ = 2π/q_y")
+        ax.set_ylabel("S(q_y)")
+        ax.set_title(f"S_max (λ ≈ 2) = {summary['S_max']:.3g}" if summary.get("S_max") is not None else "")
+        save(fig, d, "structure_factor.png", written)
+
+    c = table(d, "velocity_autocorrelation.csv")
+    if c is not None:
+        fig, ax = plt.subplots(figsize=(5, 4))
+        for run in np.unique(c["run"]):
+            m = c["run"] == run
+            ax.plot(c["lag"][m], c["C_yy"][m], lw=1)
+        ax.axhline(0, color="0.5", lw=0.8)
+        ax.set_xlim(0, min(5, c["lag"].max()))
+        ax.set_xlabel("τ (strain)")
+        ax.set_ylabel("C_yy(τ)")
+        save(fig, d, "velocity_autocorrelation.png", written)
+
+    h = table(d, "omega_histogram.csv")
+    if h is not None:
+        fig, ax = plt.subplots(figsize=(5, 4))
+        centres = 0.5 * (h["omega_lo"] + h["omega_hi"])
+        ax.plot(centres, h["density"])
+        ax.set_xlabel("Ω_z − Ω∞_z")
+        ax.set_ylabel("probability density")
+        if summary.get("sigma2_Omega") is not None:
+            ax.set_title(f"σ_Ω² = {summary['sigma2_Omega']:.3g}")
+        save(fig, d, "omega_histogram.png", written)
+
+    m = table(d, "slip_map.csv")
+    if m is not None and np.any(m["count"] > 0):
+        hs = np.unique(m["h_lo"])
+        ts = np.unique(m["theta_lo_deg"])
+        grid = m["mean_dUt"].reshape(len(hs), len(ts))
+        fig, ax = plt.subplots(figsize=(5.5, 4))
+        mesh = ax.pcolormesh(np.append(ts, m["theta_hi_deg"].max()), np.append(hs, m["h_hi"].max()), grid,
+                             shading="flat", cmap="magma")
+        fig.colorbar(mesh, ax=ax, label="mean |ΔU_t|")
+        ax.set_xlabel("in-plane angle of r_αβ (degrees)")
+        ax.set_ylabel("gap h")
+        save(fig, d, "slip_map.png", written)
+
+    print("wrote " + ", ".join(os.path.join(d, w) for w in written))
+
+
+if __name__ == "__main__":
+    main()

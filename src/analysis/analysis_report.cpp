@@ -1,0 +1,184 @@
+#include "lubdyn/analysis/analysis_report.hpp"
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+
+#include "lubdyn/io/output_files.hpp"
+
+namespace lubdyn::analysis {
+namespace {
+
+nlohmann::json value_or_null(const std::optional<double>& v) { return v ? nlohmann::json(*v) : nlohmann::json(nullptr); }
+
+/// Mean over the runs that have the value; null if none has it.
+nlohmann::json mean_of(const std::vector<RunAnalysis>& runs, std::optional<double> RunAnalysis::*field) {
+  std::vector<double> v;
+  for (const auto& r : runs)
+    if (r.*field) v.push_back(*(r.*field));
+  if (v.empty() || v.size() != runs.size()) return nullptr;
+  return mean_and_standard_error(v).mean;
+}
+
+class Csv {
+ public:
+  Csv(const std::string& path, const std::string& header) : path_(path), out_(path + ".tmp") {
+    if (!out_) throw io::OutputError(path + ": cannot write");
+    out_.precision(10);
+    out_ << header << '\n';
+  }
+  template <typename... T>
+  void row(const T&... v) {
+    int k = 0;
+    ((out_ << (k++ ? "," : "") << v), ...);
+    out_ << '\n';
+  }
+  void close() {
+    out_.close();
+    if (!out_) throw io::OutputError(path_ + ": write failed");
+    std::filesystem::rename(path_ + ".tmp", path_);
+  }
+
+ private:
+  std::string path_;
+  std::ofstream out_;
+};
+
+}  // namespace
+
+nlohmann::json combine_runs(const std::vector<RunAnalysis>& runs) {
+  std::vector<double> dyy, dzz, gamma0;
+  for (const auto& r : runs) {
+    dyy.push_back(r.fit_y.diffusivity);
+    dzz.push_back(r.fit_z.diffusivity);
+    gamma0.push_back(r.fit_y.gamma0);
+  }
+  auto yy = mean_and_standard_error(dyy), zz = mean_and_standard_error(dzz);
+  std::string method = "runs";
+  if (runs.size() == 1) {
+    method = runs[0].block_d_yy.empty() ? "none" : "blocks";
+    if (!runs[0].block_d_yy.empty()) {
+      yy.stderr_ = mean_and_standard_error(runs[0].block_d_yy).stderr_;
+      zz.stderr_ = mean_and_standard_error(runs[0].block_d_zz).stderr_;
+    }
+  }
+  nlohmann::json per_run = nlohmann::json::array();
+  bool diffusive = true;
+  for (const auto& r : runs) {
+    diffusive = diffusive && r.fit_y.diffusive && r.fit_z.diffusive;
+    per_run.push_back({{"path", r.path},
+                       {"N", r.particles},
+                       {"frames", r.frames},
+                       {"frame_spacing", r.frame_spacing},
+                       {"duration", r.duration},
+                       {"D_yy", r.fit_y.diffusivity},
+                       {"D_zz", r.fit_z.diffusivity},
+                       {"gamma0_y", r.fit_y.gamma0},
+                       {"gamma0_z", r.fit_z.gamma0},
+                       {"fit_lag_max", r.fit_y.lag_max},
+                       {"diffusive", r.fit_y.diffusive && r.fit_z.diffusive},
+                       {"D_yy_blocks", r.block_d_yy},
+                       {"S_max", value_or_null(r.s_max)},
+                       {"N_c", value_or_null(r.contacts_per_particle)},
+                       {"sigma2_Uy", value_or_null(r.sigma2_uy)},
+                       {"sigma2_Omega", value_or_null(r.sigma2_omega)}});
+  }
+  return {{"n_runs", runs.size()},
+          {"D_yy", yy.mean},
+          {"D_yy_stderr", value_or_null(yy.stderr_)},
+          {"D_zz", zz.mean},
+          {"D_zz_stderr", value_or_null(zz.stderr_)},
+          {"stderr_method", method},
+          {"gamma0", mean_and_standard_error(gamma0).mean},
+          {"diffusive", diffusive},
+          {"S_max", mean_of(runs, &RunAnalysis::s_max)},
+          {"S_max_wavelength", value_or_null(runs.front().s_max_wavelength)},
+          {"N_c", mean_of(runs, &RunAnalysis::contacts_per_particle)},
+          {"sigma2_Omega", mean_of(runs, &RunAnalysis::sigma2_omega)},
+          {"sigma2_Uy", mean_of(runs, &RunAnalysis::sigma2_uy)},
+          {"runs", per_run},
+          {"method",
+           {{"msd", "over particles and every frame as time origin, lags up to half the trajectory"},
+            {"fit", "eq. 4.1 by least squares from gamma0 (local log-slope within 0.85-1.15 from there on) "
+                    "to a quarter of the trajectory"},
+            {"stderr", "standard error over runs; with one run, over its 4 consecutive blocks"},
+            {"S", "S(q_y) = |sum exp(i q_y y)|^2 / N averaged over frames, q_y = 2 pi k / L; S_max at lambda ~ 2"},
+            {"g", "g(r, theta): theta about the y axis, both orientations of each pair, normalised by "
+                  "frames N rho V_bin"}}}};
+}
+
+std::vector<std::string> write_report(const std::string& dir, const std::vector<RunAnalysis>& runs,
+                                      const nlohmann::json& summary) {
+  namespace fs = std::filesystem;
+  std::vector<std::string> written;
+  auto file = [&](const char* name) {
+    written.push_back(name);
+    return (fs::path(dir) / name).string();
+  };
+  {
+    Csv csv(file("msd.csv"), "run,lag,msd_y,msd_z");
+    for (std::size_t r = 0; r < runs.size(); ++r)
+      for (std::size_t k = 0; k < runs[r].msd_y.lag.size(); ++k)
+        csv.row(r, runs[r].msd_y.lag[k], runs[r].msd_y.msd[k], runs[r].msd_z.msd[k]);
+    csv.close();
+  }
+  const double count = static_cast<double>(runs.size());
+  if (!runs.front().structure_factor.empty()) {
+    Csv csv(file("structure_factor.csv"), "k,q_y,wavelength,S");
+    for (std::size_t k = 0; k < runs.front().structure_factor.size(); ++k) {
+      double s = 0;
+      for (const auto& r : runs) s += (k < r.structure_factor.size() ? r.structure_factor[k] : NAN) / count;
+      csv.row(k + 1, runs.front().q[k], runs.front().wavelength[k], s);
+    }
+    csv.close();
+  }
+  if (runs.front().pair_correlation) {
+    const auto& g0 = *runs.front().pair_correlation;
+    const std::size_t ny = g0.y_edges.size() - 1;
+    Csv csv(file("pair_correlation.csv"), "r_lo,r_hi,theta_lo_deg,theta_hi_deg,g");
+    for (std::size_t ix = 0; ix + 1 < g0.x_edges.size(); ++ix)
+      for (std::size_t iy = 0; iy < ny; ++iy) {
+        double g = 0;
+        for (const auto& r : runs) g += r.pair_correlation ? r.pair_correlation->values[ix * ny + iy] / count : NAN;
+        csv.row(g0.x_edges[ix], g0.x_edges[ix + 1], g0.y_edges[iy], g0.y_edges[iy + 1], g);
+      }
+    csv.close();
+  }
+  if (!runs.front().omega_density.empty()) {
+    Csv csv(file("omega_histogram.csv"), "omega_lo,omega_hi,density");
+    for (std::size_t b = 0; b < runs.front().omega_density.size(); ++b) {
+      double d = 0;
+      for (const auto& r : runs) d += (b < r.omega_density.size() ? r.omega_density[b] : NAN) / count;
+      csv.row(runs.front().omega_edges[b], runs.front().omega_edges[b + 1], d);
+    }
+    csv.close();
+  }
+  if (runs.front().velocity_autocorrelation) {
+    Csv csv(file("velocity_autocorrelation.csv"), "run,lag,C_yy");
+    for (std::size_t r = 0; r < runs.size(); ++r)
+      if (runs[r].velocity_autocorrelation)
+        for (std::size_t k = 0; k < runs[r].velocity_autocorrelation->lag.size(); ++k)
+          csv.row(r, runs[r].velocity_autocorrelation->lag[k], runs[r].velocity_autocorrelation->msd[k]);
+    csv.close();
+  }
+  if (runs.front().slip_map) {
+    const auto& s0 = *runs.front().slip_map;
+    const std::size_t ny = s0.y_edges.size() - 1;
+    Csv csv(file("slip_map.csv"), "h_lo,h_hi,theta_lo_deg,theta_hi_deg,mean_dUt,count");
+    for (std::size_t ix = 0; ix + 1 < s0.x_edges.size(); ++ix)
+      for (std::size_t iy = 0; iy < ny; ++iy) {
+        double sum = 0, n = 0;
+        for (const auto& r : runs)
+          if (r.slip_map && r.slip_map->counts[ix * ny + iy] > 0) {
+            sum += r.slip_map->values[ix * ny + iy] * r.slip_map->counts[ix * ny + iy];
+            n += r.slip_map->counts[ix * ny + iy];
+          }
+        csv.row(s0.x_edges[ix], s0.x_edges[ix + 1], s0.y_edges[iy], s0.y_edges[iy + 1], n > 0 ? sum / n : NAN, n);
+      }
+    csv.close();
+  }
+  io::write_json_atomically(file("analysis.json"), summary);
+  return written;
+}
+
+}  // namespace lubdyn::analysis

@@ -1,0 +1,226 @@
+#include "lubdyn/analysis/trajectory_analysis.hpp"
+
+#include <cmath>
+#include <complex>
+#include <numbers>
+#include <stdexcept>
+
+#include <nlohmann/json.hpp>
+
+#include "lubdyn/geometry/neighbour_list.hpp"
+#include "lubdyn/geometry/shear_box.hpp"
+
+namespace lubdyn::analysis {
+namespace {
+
+constexpr double kPi = std::numbers::pi;
+
+Histogram2D make_grid(double x_lo, double x_hi, int nx, double y_lo, double y_hi, int ny) {
+  Histogram2D h;
+  for (int i = 0; i <= nx; ++i) h.x_edges.push_back(x_lo + (x_hi - x_lo) * i / nx);
+  for (int j = 0; j <= ny; ++j) h.y_edges.push_back(y_lo + (y_hi - y_lo) * j / ny);
+  h.values.assign(static_cast<std::size_t>(nx * ny), 0.0);
+  h.counts.assign(static_cast<std::size_t>(nx * ny), 0.0);
+  return h;
+}
+
+int bin_of(double v, double lo, double hi, int n) {
+  if (!(v >= lo) || !(v < hi)) return -1;
+  return std::min(n - 1, static_cast<int>((v - lo) / (hi - lo) * n));
+}
+
+/// Roughness ε from a lubdyn config stored in the file (for the |ΔU_t| map's h range).
+std::optional<double> roughness_from(const io::H5mdReader& reader) {
+  const auto text = reader.config_json();
+  if (!text) return std::nullopt;
+  try {
+    return nlohmann::json::parse(*text).at("contact").at("roughness").get<double>();
+  } catch (const std::exception&) {
+    return std::nullopt;
+  }
+}
+
+}  // namespace
+
+RunAnalysis analyze_trajectory(const io::H5mdReader& reader, const AnalysisOptions& o) {
+  RunAnalysis r;
+  r.path = reader.path();
+  r.particles = reader.particles();
+  r.frames = reader.frames();
+  const auto& times = reader.times();
+  if (r.frames < 8) throw io::TrajectoryError(reader.path() + ": at least 8 frames are needed, found " + std::to_string(r.frames));
+  r.frame_spacing = (times.back() - times.front()) / static_cast<double>(r.frames - 1);
+  for (std::int64_t k = 1; k < r.frames; ++k)
+    if (std::abs(times[k] - times[k - 1] - r.frame_spacing) > 1e-6 * r.frame_spacing)
+      throw io::TrajectoryError(reader.path() + ": frames are not equally spaced in time (frame " + std::to_string(k) + ")");
+  r.duration = times.back() - times.front();
+  r.box_length = reader.box_length();
+
+  const int n = r.particles;
+  const double density = r.box_length ? n / std::pow(*r.box_length, 3) : 0.0;
+  CoordinateSeries ys{n, {}}, zs{n, {}}, uys{n, {}};
+  ys.values.reserve(static_cast<std::size_t>(r.frames * n));
+  zs.values.reserve(static_cast<std::size_t>(r.frames * n));
+
+  // Structure factor S(q_y), q_y = 2πk/L for k = 1 … L (λ from L down to 1).
+  const int k_max = r.box_length ? static_cast<int>(std::floor(*r.box_length)) : 0;
+  std::vector<double> s_sum(static_cast<std::size_t>(std::max(k_max, 0)), 0.0);
+
+  // ḡ(r, θ) accumulator.
+  const bool pairs = r.box_length && 2.0 * o.pair_r_max < *r.box_length;
+  Histogram2D g = make_grid(0.0, o.pair_r_max, o.pair_r_bins, 0.0, 180.0, o.pair_theta_bins);
+  const Vec3 axis = o.axis.normalized();
+
+  // Velocity statistics.
+  const bool velocities = reader.has_velocities();
+  const bool spins = reader.has_angular_velocities();
+  double var_uy_sum = 0.0, var_w_sum = 0.0;
+  std::vector<double> omega_counts(static_cast<std::size_t>(o.omega_bins), 0.0);
+  double omega_total = 0.0;
+
+  // |ΔU_t| map.
+  const bool contacts = reader.has_contacts();
+  const double h_hi = 2.0 * roughness_from(reader).value_or(0.05);
+  Histogram2D slip = make_grid(-h_hi, h_hi, o.slip_h_bins, 0.0, 180.0, o.slip_theta_bins);
+
+  std::vector<double> x, v, w;
+  const geometry::ShearBox box = r.box_length ? geometry::ShearBox::lees_edwards(*r.box_length)
+                                              : geometry::ShearBox::unbounded();
+  for (std::int64_t k = 0; k < r.frames; ++k) {
+    reader.positions(k, x);
+    for (int i = 0; i < n; ++i) {
+      ys.values.push_back(x[3 * i + 1]);
+      zs.values.push_back(x[3 * i + 2]);
+    }
+    const double strain = reader.strain(k);
+    for (int kk = 1; kk <= k_max; ++kk) {
+      const double q = 2.0 * kPi * kk / *r.box_length;
+      std::complex<double> sum = 0.0;
+      for (int i = 0; i < n; ++i) sum += std::polar(1.0, q * x[3 * i + 1]);
+      s_sum[static_cast<std::size_t>(kk - 1)] += std::norm(sum) / n;
+    }
+    if (pairs) {
+      for (const auto& p : geometry::cell_search_pairs(box, x, strain, o.pair_r_max)) {
+        const Vec3 d = box.minimum_image(Vec3(x[3 * p.j] - x[3 * p.i], x[3 * p.j + 1] - x[3 * p.i + 1],
+                                              x[3 * p.j + 2] - x[3 * p.i + 2]), strain);
+        const double dist = d.norm();
+        const double theta = std::acos(std::clamp(d.dot(axis) / dist, -1.0, 1.0)) * 180.0 / kPi;
+        // Both orientations of the pair: θ and 180° − θ.
+        for (double t : {theta, 180.0 - theta}) {
+          const int ir = bin_of(dist, 0.0, o.pair_r_max, o.pair_r_bins), it = bin_of(t, 0.0, 180.0 + 1e-12, o.pair_theta_bins);
+          if (ir >= 0 && it >= 0) g.counts[static_cast<std::size_t>(ir * o.pair_theta_bins + it)] += 1.0;
+        }
+      }
+    }
+    if (velocities) {
+      reader.velocities(k, v);
+      double mean = 0, square = 0;
+      for (int i = 0; i < n; ++i) {
+        const double uy = v[3 * i + 1];
+        uys.values.push_back(uy);
+        mean += uy / n;
+        square += uy * uy / n;
+      }
+      var_uy_sum += square - mean * mean;
+    }
+    if (spins) {
+      reader.angular_velocities(k, w);
+      double mean = 0, square = 0;
+      for (int i = 0; i < n; ++i) {
+        const double wz = w[3 * i + 2] - geometry::imposed_rotation().z();
+        mean += wz / n;
+        square += wz * wz / n;
+        const int b = bin_of(wz, -o.omega_range, o.omega_range, o.omega_bins);
+        if (b >= 0) omega_counts[static_cast<std::size_t>(b)] += 1.0;
+        omega_total += 1.0;
+      }
+      var_w_sum += square - mean * mean;
+    }
+    if (contacts) {
+      const io::ContactFrame c = reader.contacts(k);
+      for (std::size_t m = 0; m < c.gaps.size(); ++m) {
+        const auto i = c.pairs[2 * m], j = c.pairs[2 * m + 1];
+        const Vec3 d = box.minimum_image(Vec3(x[3 * j] - x[3 * i], x[3 * j + 1] - x[3 * i + 1], x[3 * j + 2] - x[3 * i + 2]), strain);
+        double theta = std::atan2(d.y(), d.x()) * 180.0 / kPi;
+        if (theta < 0) theta += 180.0;  // r_αβ and r_βα are the same contact
+        const double slip_speed = Vec3(c.surface_velocities[3 * m], c.surface_velocities[3 * m + 1],
+                                       c.surface_velocities[3 * m + 2]).norm();
+        const int ih = bin_of(c.gaps[m], -h_hi, h_hi, o.slip_h_bins), it = bin_of(theta, 0.0, 180.0, o.slip_theta_bins);
+        if (ih >= 0 && it >= 0) {
+          slip.values[static_cast<std::size_t>(ih * o.slip_theta_bins + it)] += slip_speed;
+          slip.counts[static_cast<std::size_t>(ih * o.slip_theta_bins + it)] += 1.0;
+        }
+      }
+    }
+  }
+
+  r.msd_y = mean_squared_displacement(ys, r.frame_spacing);
+  r.msd_z = mean_squared_displacement(zs, r.frame_spacing);
+  r.fit_y = fit_diffusivity(r.msd_y);
+  r.fit_z = fit_diffusivity(r.msd_z);
+  // Four consecutive blocks: the error estimate when only one run is given.
+  const std::size_t block = static_cast<std::size_t>(r.frames / 4);
+  if (block >= 16) {
+    for (int b = 0; b < 4; ++b) {
+      auto slice = [&](const CoordinateSeries& full) {
+        CoordinateSeries part{n, {}};
+        part.values.assign(full.values.begin() + static_cast<std::ptrdiff_t>(b * block * n),
+                           full.values.begin() + static_cast<std::ptrdiff_t>((b + 1) * block * n));
+        return part;
+      };
+      r.block_d_yy.push_back(fit_diffusivity(mean_squared_displacement(slice(ys), r.frame_spacing)).diffusivity);
+      r.block_d_zz.push_back(fit_diffusivity(mean_squared_displacement(slice(zs), r.frame_spacing)).diffusivity);
+    }
+  }
+
+  if (k_max > 0) {
+    double best = 1e300;
+    for (int kk = 1; kk <= k_max; ++kk) {
+      const double q = 2.0 * kPi * kk / *r.box_length;
+      r.q.push_back(q);
+      r.wavelength.push_back(2.0 * kPi / q);
+      r.structure_factor.push_back(s_sum[static_cast<std::size_t>(kk - 1)] / static_cast<double>(r.frames));
+      if (std::abs(r.wavelength.back() - 2.0) < best) {
+        best = std::abs(r.wavelength.back() - 2.0);
+        r.s_max = r.structure_factor.back();
+        r.s_max_wavelength = r.wavelength.back();
+      }
+    }
+  }
+  if (pairs) {
+    // ḡ = counts / (frames · N · ρ · V_bin), V_bin = (2π/3)(r₂³ − r₁³)(cos θ₁ − cos θ₂): the
+    // ideal gas gives 1 in every bin.
+    for (int ir = 0; ir < o.pair_r_bins; ++ir)
+      for (int it = 0; it < o.pair_theta_bins; ++it) {
+        const double r1 = g.x_edges[ir], r2 = g.x_edges[ir + 1];
+        const double t1 = g.y_edges[it] * kPi / 180.0, t2 = g.y_edges[it + 1] * kPi / 180.0;
+        const double volume = 2.0 * kPi / 3.0 * (r2 * r2 * r2 - r1 * r1 * r1) * (std::cos(t1) - std::cos(t2));
+        const auto b = static_cast<std::size_t>(ir * o.pair_theta_bins + it);
+        g.values[b] = g.counts[b] / (static_cast<double>(r.frames) * n * density * volume);
+      }
+    r.pair_correlation = g;
+  }
+  if (const auto nc = reader.observable("contacts_per_particle")) {
+    double sum = 0;
+    for (double value : *nc) sum += value;
+    r.contacts_per_particle = sum / static_cast<double>(nc->size());
+  }
+  if (velocities) {
+    r.sigma2_uy = var_uy_sum / static_cast<double>(r.frames);
+    r.velocity_autocorrelation = autocorrelation(uys, r.frame_spacing);
+  }
+  if (spins) {
+    r.sigma2_omega = var_w_sum / static_cast<double>(r.frames);
+    const double width = 2.0 * o.omega_range / o.omega_bins;
+    for (int b = 0; b <= o.omega_bins; ++b) r.omega_edges.push_back(-o.omega_range + b * width);
+    for (double c : omega_counts) r.omega_density.push_back(c / (omega_total * width));
+  }
+  if (contacts) {
+    for (std::size_t b = 0; b < slip.values.size(); ++b)
+      slip.values[b] = slip.counts[b] > 0 ? slip.values[b] / slip.counts[b] : NAN;
+    r.slip_map = slip;
+  }
+  return r;
+}
+
+}  // namespace lubdyn::analysis

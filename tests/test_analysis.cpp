@@ -1,0 +1,198 @@
+// `lubdyn analyze` on synthetic trajectories with known answers (written by plain HDF5 calls,
+// so these are also files "not written by lubdyn").
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <fstream>
+#include <random>
+
+#include "cli_helpers.hpp"
+#include "lubdyn/analysis/analysis_report.hpp"
+#include "lubdyn/analysis/trajectory_analysis.hpp"
+#include "synthetic_h5md.hpp"
+
+namespace lubdyn {
+namespace {
+
+using testing::SyntheticTrajectory;
+
+/// Independent Gaussian random walks: Δy ~ N(0, 2 D_y Δ), Δz ~ N(0, 2 D_z Δ).
+SyntheticTrajectory random_walks(int n, int frames, double dt, double dy, double dz, std::uint64_t seed) {
+  SyntheticTrajectory t;
+  t.particles = n;
+  t.dt = dt;
+  std::mt19937_64 rng(seed);
+  std::normal_distribution<double> g(0.0, 1.0);
+  std::uniform_real_distribution<double> u(0.0, t.box);
+  std::vector<double> x(3 * n);
+  for (auto& v : x) v = u(rng);
+  for (int f = 0; f < frames; ++f) {
+    t.positions.insert(t.positions.end(), x.begin(), x.end());
+    for (int i = 0; i < n; ++i) {
+      x[3 * i + 1] += std::sqrt(2 * dy * dt) * g(rng);
+      x[3 * i + 2] += std::sqrt(2 * dz * dt) * g(rng);
+    }
+  }
+  return t;
+}
+
+analysis::RunAnalysis analyse(const SyntheticTrajectory& t, const std::string& name) {
+  const auto dir = testing::scratch_directory("analysis-" + name);
+  testing::write_synthetic_h5md((dir / "t.h5").string(), t);
+  io::H5mdReader reader((dir / "t.h5").string());
+  return analysis::analyze_trajectory(reader, {});
+}
+
+// D recovered from random walks. N = 400, T = 100 (1000 frames): the fit uses lags up to
+// T/4, i.e. ~N·4 independent displacements at the longest lag; the relative standard error
+// of D is then ~ √2/√(4N) ≈ 3.5%, so 10% is a 3σ bound. Positions only: velocity keys null.
+TEST(Analysis, RandomWalkRecoversKnownDiffusivity) {
+  const auto r = analyse(random_walks(400, 1000, 0.1, 0.05, 0.02, 1), "walk");
+  EXPECT_NEAR(r.fit_y.diffusivity, 0.05, 0.1 * 0.05);
+  EXPECT_NEAR(r.fit_z.diffusivity, 0.02, 0.1 * 0.02);
+  EXPECT_TRUE(r.fit_y.diffusive);
+  EXPECT_LE(r.fit_y.gamma0, 0.2 + 1e-12);  // diffusive from the first lags
+  const auto j = analysis::combine_runs({r});
+  EXPECT_TRUE(j.at("sigma2_Uy").is_null());
+  EXPECT_TRUE(j.at("sigma2_Omega").is_null());
+  EXPECT_TRUE(j.at("N_c").is_null());
+  EXPECT_EQ(j.at("stderr_method"), "blocks");
+  EXPECT_FALSE(j.at("D_yy_stderr").is_null());
+}
+
+// Ballistic then diffusive: velocity of Ornstein–Uhlenbeck type with correlation time τ = 1
+// and variance σ² = 0.09, so MSD ≈ σ²γ² for γ ≪ τ and ≈ 2σ²τγ for γ ≫ τ: D = σ²τ = 0.09.
+// γ₀ must lie past the ballistic regime (> τ) and well before the end of the fit range.
+TEST(Analysis, BallisticThenDiffusiveFindsGamma0) {
+  const int n = 200, frames = 2000;
+  const double dt = 0.1, tau = 1.0, sigma2 = 0.09;
+  SyntheticTrajectory t;
+  t.particles = n;
+  t.dt = dt;
+  std::mt19937_64 rng(2);
+  std::normal_distribution<double> g(0.0, 1.0);
+  std::vector<double> x(3 * n, 1.0), u(n);
+  for (auto& v : u) v = std::sqrt(sigma2) * g(rng);
+  const int sub = 20;  // integrate finer than the frame spacing
+  const double h = dt / sub, a = std::exp(-h / tau), b = std::sqrt(sigma2 * (1 - a * a));
+  for (int f = 0; f < frames; ++f) {
+    t.positions.insert(t.positions.end(), x.begin(), x.end());
+    for (int s = 0; s < sub; ++s)
+      for (int i = 0; i < n; ++i) {
+        x[3 * i + 1] += u[i] * h;
+        u[i] = a * u[i] + b * g(rng);
+      }
+  }
+  const auto r = analyse(t, "ou");
+  EXPECT_GT(r.fit_y.gamma0, tau);
+  EXPECT_LT(r.fit_y.gamma0, 20 * tau);
+  EXPECT_NEAR(r.fit_y.diffusivity, sigma2 * tau, 0.15 * sigma2 * tau);
+}
+
+// S(q_y): particles on planes y = 2j (spacing 2 in a box of 20) give S = N at λ = 2 and
+// S ≈ 0 elsewhere; uniform random points give S ≈ 1 at every q (exponentially distributed
+// with mean 1 per frame: the mean over 200 frames is within 4/√200 of 1).
+TEST(Analysis, StructureFactorOfLayersAndOfRandomPoints) {
+  const int n = 300, frames = 200;
+  std::mt19937_64 rng(3);
+  std::uniform_real_distribution<double> u(0.0, 20.0);
+  std::uniform_int_distribution<int> plane(0, 9);
+  SyntheticTrajectory layered, random;
+  layered.particles = random.particles = n;
+  for (int f = 0; f < frames; ++f)
+    for (int i = 0; i < n; ++i) {
+      layered.positions.insert(layered.positions.end(), {u(rng), 2.0 * plane(rng) + 0.5, u(rng)});
+      random.positions.insert(random.positions.end(), {u(rng), u(rng), u(rng)});
+    }
+  const auto l = analyse(layered, "layers");
+  ASSERT_TRUE(l.s_max);
+  EXPECT_NEAR(*l.s_max_wavelength, 2.0, 1e-12);
+  EXPECT_NEAR(*l.s_max, n, 1e-6 * n);
+  const auto r = analyse(random, "uniform");
+  for (double s : r.structure_factor) EXPECT_NEAR(s, 1.0, 4.0 / std::sqrt(frames));
+}
+
+// ḡ(r, θ) of an ideal gas is 1 in every bin: each bin holds a Poisson count, checked
+// within 5 standard deviations (1/√count) per bin and 2% on average over r > 1.
+TEST(Analysis, PairCorrelationOfIdealGasIsOne) {
+  const int n = 500, frames = 40;
+  std::mt19937_64 rng(4);
+  std::uniform_real_distribution<double> u(0.0, 20.0);
+  SyntheticTrajectory t;
+  t.particles = n;
+  for (int f = 0; f < frames * n * 3; ++f) t.positions.push_back(u(rng));
+  const auto r = analyse(t, "gas");
+  ASSERT_TRUE(r.pair_correlation);
+  const auto& g = *r.pair_correlation;
+  double sum = 0;
+  int bins = 0;
+  for (std::size_t b = 0; b < g.values.size(); ++b) {
+    if (g.counts[b] < 50) continue;
+    EXPECT_NEAR(g.values[b], 1.0, 5.0 / std::sqrt(g.counts[b])) << b;
+    if (g.x_edges[b / (g.y_edges.size() - 1)] > 1.0) {
+      sum += g.values[b];
+      ++bins;
+    }
+  }
+  ASSERT_GT(bins, 100);
+  EXPECT_NEAR(sum / bins, 1.0, 0.02);
+}
+
+// C_yy of an AR(1) velocity u_{k+1} = a u_k + √(1 − a²) ξ is a^k. 300 particles × 1000 frames:
+// each C(k) has a standard error ~1/√(3·10⁵) ≈ 0.002, so 0.01 is a 5σ bound.
+TEST(Analysis, VelocityAutocorrelationOfAr1Series) {
+  const int n = 300, frames = 1000;
+  const double a = 0.8;
+  std::mt19937_64 rng(5);
+  std::normal_distribution<double> g(0.0, 1.0);
+  SyntheticTrajectory t;
+  t.particles = n;
+  std::vector<double> u(n);
+  for (auto& v : u) v = g(rng);
+  for (int f = 0; f < frames; ++f) {
+    for (int i = 0; i < n; ++i) {
+      t.positions.insert(t.positions.end(), {1.0, 1.0 + 0.001 * f, 1.0});
+      t.velocities.insert(t.velocities.end(), {0.0, u[i], 0.0});
+      u[i] = a * u[i] + std::sqrt(1 - a * a) * g(rng);
+    }
+  }
+  const auto r = analyse(t, "ar1");
+  ASSERT_TRUE(r.velocity_autocorrelation);
+  for (int k = 0; k <= 5; ++k) EXPECT_NEAR(r.velocity_autocorrelation->msd[k], std::pow(a, k), 0.01) << k;
+  ASSERT_TRUE(r.sigma2_uy);
+  EXPECT_NEAR(*r.sigma2_uy, 1.0, 0.02);
+  EXPECT_FALSE(r.sigma2_omega);  // no angular velocities in the file
+}
+
+// Two runs: the mean and the standard error over runs, sd/√n = |D₁ − D₂|/2 for n = 2.
+TEST(Analysis, StandardErrorOverTwoRuns) {
+  const auto a = analyse(random_walks(200, 400, 0.1, 0.04, 0.04, 6), "run-a");
+  const auto b = analyse(random_walks(200, 400, 0.1, 0.06, 0.06, 7), "run-b");
+  const auto j = analysis::combine_runs({a, b});
+  EXPECT_EQ(j.at("n_runs"), 2);
+  EXPECT_EQ(j.at("stderr_method"), "runs");
+  const double d1 = a.fit_y.diffusivity, d2 = b.fit_y.diffusivity;
+  EXPECT_NEAR(j.at("D_yy").get<double>(), 0.5 * (d1 + d2), 1e-15);
+  EXPECT_NEAR(j.at("D_yy_stderr").get<double>(), 0.5 * std::abs(d1 - d2), 1e-15);
+}
+
+// The CLI on a file not written by lubdyn: analysis.json with D and nulls, nothing else needed.
+TEST(AnalysisCli, ForeignPositionsOnlyFile) {
+  const auto dir = testing::scratch_directory("analysis-cli");
+  testing::write_synthetic_h5md((dir / "foreign.h5").string(), random_walks(300, 600, 0.1, 0.05, 0.05, 8));
+  const auto r = testing::run_lubdyn("analyze --quiet --no-plots " + (dir / "foreign.h5").string() + " --out " +
+                                         (dir / "out").string(), dir);
+  ASSERT_EQ(r.status, 0) << r.err;
+  std::ifstream in(dir / "out" / "analysis.json");
+  const auto j = nlohmann::json::parse(in);
+  EXPECT_NEAR(j.at("D_yy").get<double>(), 0.05, 0.15 * 0.05);
+  for (const char* key : {"sigma2_Uy", "sigma2_Omega", "N_c"}) EXPECT_TRUE(j.at(key).is_null()) << key;
+  for (const char* key : {"D_yy", "D_yy_stderr", "D_zz", "D_zz_stderr", "gamma0", "S_max", "n_runs"})
+    EXPECT_TRUE(j.contains(key)) << key;
+  const auto bad = testing::run_lubdyn("analyze --quiet " + (dir / "missing.h5").string(), dir);
+  EXPECT_EQ(bad.status, 2);
+  EXPECT_NE(bad.err.find("missing.h5: cannot open"), std::string::npos) << bad.err;
+}
+
+}  // namespace
+}  // namespace lubdyn
