@@ -27,6 +27,7 @@ find_library(OPENBLAS_LIBRARY NAMES openblas REQUIRED)
 set(LUBDYN_WARNINGS -Wall -Wextra -Wpedantic)
 
 add_subdirectory(src)
+add_subdirectory(bench)
 
 if(LUBDYN_BUILD_TESTS)
   enable_testing()

@@ -16,6 +16,7 @@ packages=(
   libbenchmark-dev           # Google Benchmark (bench/)
   python3-numpy python3-matplotlib python3-h5py   # post-processing scripts only
   python3-mdanalysis         # test: trajectories open in MDAnalysis' H5MD reader
+  snakemake                  # campaigns (workflow/Snakefile)
 )
 
 missing=()

@@ -22,9 +22,11 @@ add_library(lubdyn_core
   io/h5md_writer.cpp
   io/checkpoint.cpp
   io/h5md_reader.cpp
+  io/campaign.cpp
   analysis/diffusion.cpp
   analysis/trajectory_analysis.cpp
   analysis/analysis_report.cpp
+  analysis/campaign_table.cpp
   simulation/initial_state.cpp
   simulation/progress.cpp
   simulation/steady_state.cpp
@@ -40,7 +42,7 @@ target_link_libraries(lubdyn_core
          SUNDIALS::sunnonlinsolfixedpoint
   PRIVATE SuiteSparse::cholmod SuiteSparse::klu hdf5::hdf5 OpenMP::OpenMP_CXX ${OPENBLAS_LIBRARY})
 
-add_executable(lubdyn cli/main.cpp cli/run_command.cpp cli/pair_command.cpp cli/analyze_command.cpp
+add_executable(lubdyn cli/main.cpp cli/run_command.cpp cli/pair_command.cpp cli/analyze_command.cpp cli/campaign_command.cpp
   cli/thread_environment.cpp)
 target_compile_definitions(lubdyn PRIVATE LUBDYN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_compile_options(lubdyn PRIVATE ${LUBDYN_WARNINGS})

@@ -13,9 +13,11 @@ add_executable(lubdyn_unit_tests
   test_steady_state.cpp
   test_restart.cpp
   test_analysis.cpp
+  test_campaign.cpp
 )
 target_compile_options(lubdyn_unit_tests PRIVATE ${LUBDYN_WARNINGS})
-target_compile_definitions(lubdyn_unit_tests PRIVATE LUBDYN_EXECUTABLE="$<TARGET_FILE:lubdyn>")
+target_compile_definitions(lubdyn_unit_tests PRIVATE LUBDYN_EXECUTABLE="$<TARGET_FILE:lubdyn>"
+  LUBDYN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_link_libraries(lubdyn_unit_tests PRIVATE lubdyn_core GTest::gtest_main hdf5::hdf5)
 add_dependencies(lubdyn_unit_tests lubdyn)
 include(GoogleTest)

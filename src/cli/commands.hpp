@@ -31,7 +31,19 @@ struct AnalyzeArguments {
   bool no_plots = false;
 };
 
+struct CampaignArguments {
+  std::string campaign;   // CAMPAIGN.json (front end and expand)
+  std::string directory;  // aggregate
+  std::string out;
+  int jobs = 1;
+  bool dry_run = false;
+  bool quiet = false;
+};
+
 int run_command(const RunArguments& args);
+int campaign_run(const CampaignArguments& args);
+int campaign_expand(const CampaignArguments& args);
+int campaign_aggregate(const CampaignArguments& args);
 int analyze_command(const AnalyzeArguments& args);
 int pair_command(const PairArguments& args);
 

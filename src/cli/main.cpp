@@ -46,6 +46,23 @@ int main(int argc, char** argv) {
   analyze->add_flag("--quiet,-q", analyze_args.quiet, "No progress lines on stderr");
   analyze->add_flag("--no-plots", analyze_args.no_plots, "Write the tables only (no matplotlib)");
 
+  lubdyn::cli::CampaignArguments campaign_args;
+  CLI::App* campaign = app.add_subcommand("campaign", "Parameter sweeps × seeds on Snakemake (local cores or a cluster)");
+  campaign->require_subcommand(0, 1);
+  campaign->add_option("campaign", campaign_args.campaign, "Campaign JSON (configs/campaigns/README.md)");
+  campaign->add_option("--out", campaign_args.out, "Campaign directory (overrides the campaign's \"output\")");
+  campaign->add_option("--jobs,-j", campaign_args.jobs, "Runs at once (Snakemake --cores)")->check(CLI::PositiveNumber);
+  campaign->add_flag("--dry-run", campaign_args.dry_run, "Show what would run");
+  campaign->add_flag("--quiet,-q", campaign_args.quiet, "Less output");
+  CLI::App* expand = campaign->add_subcommand("expand", "Write one run config per state point and seed, and manifest.json");
+  expand->add_option("campaign", campaign_args.campaign, "Campaign JSON")->required();
+  expand->add_option("--out", campaign_args.out, "Campaign directory");
+  expand->add_flag("--dry-run", campaign_args.dry_run, "List the runs, write nothing");
+  expand->add_flag("--quiet,-q", campaign_args.quiet, "No messages");
+  CLI::App* aggregate = campaign->add_subcommand("aggregate", "campaign.csv / campaign.json: means and standard errors over seeds");
+  aggregate->add_option("directory", campaign_args.directory, "Campaign directory")->required();
+  aggregate->add_flag("--quiet,-q", campaign_args.quiet, "No messages");
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -57,6 +74,12 @@ int main(int argc, char** argv) {
     if (*run) return lubdyn::cli::run_command(run_args);
     if (*pair) return lubdyn::cli::pair_command(pair_args);
     if (*analyze) return lubdyn::cli::analyze_command(analyze_args);
+    if (*expand) return lubdyn::cli::campaign_expand(campaign_args);
+    if (*aggregate) return lubdyn::cli::campaign_aggregate(campaign_args);
+    if (*campaign) {
+      if (campaign_args.campaign.empty()) throw std::runtime_error("campaign: give CAMPAIGN.json, or expand/aggregate");
+      return lubdyn::cli::campaign_run(campaign_args);
+    }
   } catch (const lubdyn::simulation::Interrupted& e) {
     std::fprintf(stderr, "lubdyn: %s\n", e.what());
     return 128 + e.signal();

@@ -1,0 +1,199 @@
+// Campaigns: expansion (products, zips, seeds, names), and through the CLI on Snakemake: the
+// smoke campaign, re-running it does no work, plain snakemake gives the same table, a SIGKILL
+// in the middle then a re-run finishes with the same table without redoing finished runs, and
+// a failing run is isolated and reported.
+#include <gtest/gtest.h>
+#include <signal.h>
+#include <spawn.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <fstream>
+#include <sstream>
+#include <thread>
+
+#include <nlohmann/json.hpp>
+
+#include "cli_helpers.hpp"
+#include "lubdyn/io/campaign.hpp"
+#include "lubdyn/io/config_reader.hpp"
+
+namespace lubdyn {
+namespace {
+
+namespace fs = std::filesystem;
+
+nlohmann::json tiny_base() {
+  return {{"particles", {{"count", 30}, {"box_length", 7.5}}},
+          {"contact", {{"roughness", 0.002}, {"friction", 0.5}}},
+          {"integrator", {{"kind", "ab4"}, {"dt", 5e-4}}},
+          {"solver", {{"kind", "cg"}, {"tolerance", 1e-8}}},
+          {"run", {{"warmup_strain", 0.1}, {"strain", 0.4}, {"sample_interval", 0.02}, {"checkpoint_interval", 0.2}}}};
+}
+
+std::string read_text(const fs::path& p) {
+  std::ifstream in(p);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+/// campaign.csv without the timing columns (strain_per_second differs between runs).
+std::string table_without_timing(const fs::path& csv) {
+  std::istringstream in(read_text(csv));
+  std::string line, out;
+  std::vector<bool> keep;
+  bool header = true;
+  while (std::getline(in, line)) {
+    std::vector<std::string> cells;
+    std::stringstream row(line);
+    std::string cell;
+    while (std::getline(row, cell, ',')) cells.push_back(cell);
+    if (line.back() == ',') cells.push_back("");
+    if (header) {
+      for (const auto& c : cells) keep.push_back(c.rfind("strain_per_second", 0) != 0);
+      header = false;
+    }
+    for (std::size_t k = 0; k < cells.size(); ++k)
+      if (k < keep.size() && keep[k]) out += cells[k] + ",";
+    out += "\n";
+  }
+  return out;
+}
+
+TEST(Campaign, ExpansionOfProductsZipsAndSeeds) {
+  const auto dir = testing::scratch_directory("campaign-expand");
+  nlohmann::json c = {{"base", tiny_base()},
+                      {"product", {{"contact.friction", {0.0, 0.5}}, {"particles.count", {30, 40}}}},
+                      {"zip", {{"contact.roughness", {0.002, 0.02}}, {"integrator.dt", {5e-4, 1e-3}}}},
+                      {"seeds", {3, 7}}};
+  testing::write_text(dir / "c.json", c.dump());
+  const auto campaign = io::load_campaign((dir / "c.json").string());
+  ASSERT_EQ(campaign.runs.size(), 2u * 2u * 2u * 2u);
+  std::set<std::string> names;
+  for (const auto& r : campaign.runs) {
+    names.insert(r.name);
+    EXPECT_EQ(r.config["particles"]["seed"], r.seed);
+    // Zipped keys vary together.
+    const double eps = r.config["contact"]["roughness"], dt = r.config["integrator"]["dt"];
+    EXPECT_EQ(eps == 0.002, dt == 5e-4) << r.name;
+  }
+  EXPECT_EQ(names.size(), campaign.runs.size());
+  EXPECT_EQ(campaign.runs.front().name, "friction-0_count-30_roughness-0.002_dt-0.0005_seed-3");
+  // Deterministic: the same file expands to the same names in the same order.
+  const auto again = io::load_campaign((dir / "c.json").string());
+  for (std::size_t k = 0; k < campaign.runs.size(); ++k) EXPECT_EQ(again.runs[k].name, campaign.runs[k].name);
+}
+
+TEST(Campaign, BadCampaignsAreRefusedBeforeAnyWork) {
+  const auto dir = testing::scratch_directory("campaign-bad");
+  auto error_of = [&](const nlohmann::json& c) {
+    testing::write_text(dir / "c.json", c.dump());
+    try {
+      io::load_campaign((dir / "c.json").string());
+    } catch (const io::ConfigError& e) {
+      std::string all;
+      for (const auto& l : e.lines()) all += l + "\n";
+      return all;
+    }
+    return std::string();
+  };
+  EXPECT_NE(error_of({{"base", tiny_base()}, {"product", {{"contact.frction", {0.1}}}}}).find("contact.frction: unknown key"),
+            std::string::npos);
+  EXPECT_NE(error_of({{"base", tiny_base()}, {"zip", {{"contact.friction", {0.1, 0.2}}, {"integrator.dt", {1e-4}}}}}).find("zip.integrator.dt"),
+            std::string::npos);
+  const auto negative = error_of({{"base", tiny_base()}, {"product", {{"contact.friction", {0.1, -1.0}}}}});
+  EXPECT_NE(negative.find("friction--1_seed-1"), std::string::npos) << negative;
+  EXPECT_NE(negative.find("contact.friction: must be"), std::string::npos) << negative;
+  EXPECT_NE(error_of({{"base", tiny_base()}, {"sedes", 2}}).find("sedes: unknown key"), std::string::npos);
+}
+
+class CampaignCli : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    if (std::system("snakemake --version > /dev/null 2>&1") != 0) GTEST_SKIP() << "snakemake not installed";
+  }
+  static fs::path write_campaign(const fs::path& dir, const nlohmann::json& product) {
+    testing::write_text(dir / "c.json", nlohmann::json({{"base", tiny_base()}, {"product", product}, {"seeds", 2}}).dump());
+    return dir / "c.json";
+  }
+};
+
+// configs/campaigns/smoke.json itself (2 friction values × 2 seeds).
+TEST_F(CampaignCli, RunsAggregatesAndRerunsNothing) {
+  const auto dir = testing::scratch_directory("campaign-run");
+  const fs::path file = fs::path(LUBDYN_SOURCE_DIR) / "configs" / "campaigns" / "smoke.json";
+  auto r = testing::run_lubdyn("campaign " + file.string() + " --jobs 2 --quiet --out " + (dir / "a").string(), dir);
+  ASSERT_EQ(r.status, 0) << r.err;
+  const auto table = nlohmann::json::parse(read_text(dir / "a" / "campaign.json"));
+  ASSERT_EQ(table["points"].size(), 2u);
+  for (const auto& p : table["points"]) {
+    EXPECT_EQ(p["finished"], 2);
+    EXPECT_FALSE(p["D_yy_stderr"].is_null());  // standard error over the 2 seeds
+  }
+  const auto stamp = fs::last_write_time(dir / "a" / "runs" / "friction-0_seed-1" / "summary.json");
+  r = testing::run_lubdyn("campaign " + file.string() + " --jobs 2 --out " + (dir / "a").string(), dir);
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_EQ(stamp, fs::last_write_time(dir / "a" / "runs" / "friction-0_seed-1" / "summary.json"));
+  EXPECT_EQ(r.err.find("rule run:"), std::string::npos) << "a finished run was run again";
+
+  // The same campaign under plain snakemake gives the same table.
+  const std::string plain = "cd " + (dir / "b").string() + " && snakemake --snakefile " LUBDYN_SOURCE_DIR
+                            "/workflow/Snakefile --cores 2 --quiet --config campaign=" + file.string() +
+                            " lubdyn=" LUBDYN_EXECUTABLE " > /dev/null 2>&1";
+  fs::create_directories(dir / "b");
+  ASSERT_EQ(std::system(plain.c_str()), 0);
+  EXPECT_EQ(table_without_timing(dir / "a" / "campaign.csv"), table_without_timing(dir / "b" / "campaign.csv"));
+}
+
+TEST_F(CampaignCli, KilledCampaignResumesWithSameTable) {
+  const auto dir = testing::scratch_directory("campaign-kill");
+  const auto file = write_campaign(dir, {{"contact.friction", {0.0, 0.5}}});
+  ASSERT_EQ(testing::run_lubdyn("campaign " + file.string() + " --jobs 1 --quiet --out " + (dir / "whole").string(), dir).status, 0);
+  // Start in a process group of its own, kill the whole group once one run has finished.
+  const std::string exe = LUBDYN_EXECUTABLE;
+  std::vector<std::string> args = {exe, "campaign", file.string(), "--jobs", "1", "--quiet", "--out", (dir / "killed").string()};
+  std::vector<char*> argv;
+  for (auto& a : args) argv.push_back(a.data());
+  argv.push_back(nullptr);
+  posix_spawnattr_t attr;
+  posix_spawnattr_init(&attr);
+  posix_spawnattr_setflags(&attr, POSIX_SPAWN_SETPGROUP);
+  posix_spawnattr_setpgroup(&attr, 0);
+  pid_t pid;
+  ASSERT_EQ(posix_spawn(&pid, exe.c_str(), nullptr, &attr, argv.data(), environ), 0);
+  const fs::path first = dir / "killed" / "runs" / "friction-0_seed-1" / "summary.json";
+  for (int k = 0; k < 6000 && !fs::exists(first); ++k) std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  ASSERT_TRUE(fs::exists(first));
+  std::this_thread::sleep_for(std::chrono::milliseconds(300));  // the next run is under way
+  kill(-pid, SIGKILL);
+  int status;
+  waitpid(pid, &status, 0);
+  ASSERT_FALSE(fs::exists(dir / "killed" / "campaign.csv"));
+  const auto stamp = fs::last_write_time(first);
+  const auto r = testing::run_lubdyn("campaign " + file.string() + " --jobs 1 --quiet --out " + (dir / "killed").string(), dir);
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_EQ(stamp, fs::last_write_time(first)) << "a finished run was redone";
+  EXPECT_EQ(table_without_timing(dir / "whole" / "campaign.csv"), table_without_timing(dir / "killed" / "campaign.csv"));
+}
+
+TEST_F(CampaignCli, FailingRunIsIsolatedAndReported) {
+  const auto dir = testing::scratch_directory("campaign-fail");
+  // CG limited to 1 iteration cannot converge: those runs fail at their first solve.
+  const auto file = write_campaign(dir, {{"solver.max_iterations", {20000, 1}}});
+  const auto r = testing::run_lubdyn("campaign " + file.string() + " --jobs 2 --quiet --out " + (dir / "c").string(), dir);
+  EXPECT_EQ(r.status, 3) << r.err;  // finished, with failed runs
+  const auto table = nlohmann::json::parse(read_text(dir / "c" / "campaign.json"));
+  ASSERT_EQ(table["failed"].size(), 2u);
+  for (const auto& f : table["failed"]) {
+    EXPECT_NE(f["run"].get<std::string>().find("max_iterations-1_"), std::string::npos);
+    EXPECT_NE(f["error"].get<std::string>().find("CG did not converge"), std::string::npos) << f["error"];
+  }
+  for (const auto& p : table["points"]) {
+    if (p["point"] == "max_iterations-20000") EXPECT_EQ(p["finished"], 2);
+  }
+}
+
+}  // namespace
+}  // namespace lubdyn
