@@ -191,7 +191,9 @@ TEST_F(CampaignCli, FailingRunIsIsolatedAndReported) {
     EXPECT_NE(f["error"].get<std::string>().find("CG did not converge"), std::string::npos) << f["error"];
   }
   for (const auto& p : table["points"]) {
-    if (p["point"] == "max_iterations-20000") EXPECT_EQ(p["finished"], 2);
+    if (p["point"] == "max_iterations-20000") {
+      EXPECT_EQ(p["finished"], 2);
+    }
   }
 }
 
