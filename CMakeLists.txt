@@ -12,6 +12,15 @@ endif()
 list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake")
 
 option(LUBDYN_BUILD_TESTS "Build the GoogleTest suite" ON)
+option(LUBDYN_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(LUBDYN_FUZZ "Build the libFuzzer target of the config parser (needs clang)" OFF)
+if(LUBDYN_FUZZ)
+  add_compile_options(-fsanitize=fuzzer-no-link)  # coverage for the fuzzer throughout the core
+endif()
+if(LUBDYN_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
 
 find_package(SUNDIALS 6.4 REQUIRED CONFIG COMPONENTS cvode nvecserial sunnonlinsolfixedpoint)
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
@@ -28,6 +37,9 @@ set(LUBDYN_WARNINGS -Wall -Wextra -Wpedantic)
 
 add_subdirectory(src)
 add_subdirectory(bench)
+if(LUBDYN_FUZZ)
+  add_subdirectory(fuzz)
+endif()
 
 if(LUBDYN_BUILD_TESTS)
   enable_testing()

@@ -1,9 +1,34 @@
 #!/usr/bin/env bash
-# README command 2: install dependencies, build, and run the default test suite (everything
-# except the long `validation` label). Pass "-L validation" to run the validation suite instead.
+# README command 2 (and what CI runs): install dependencies, build, run the default test
+# suite (everything but the `validation` label), then the same unit tests built with
+# AddressSanitizer + UndefinedBehaviorSanitizer (clang) and a 30 s fuzzing run of the config
+# parser on the corpus in fuzz/corpus/config.
+#   bash scripts/test.sh                 # all of the above (~12 min on 2 cores from scratch)
+#   bash scripts/test.sh --quick         # release build and default suite only
+#   bash scripts/test.sh -L validation   # the validation suite instead (ctest arguments)
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/setup-debian.sh
 bash scripts/build.sh
-if [ "$#" -eq 0 ]; then set -- -LE validation; fi
-ctest --test-dir build --output-on-failure -j "$(nproc)" "$@"
+jobs="$(nproc)"
+if [ "$#" -gt 0 ] && [ "$1" != "--quick" ]; then
+  ctest --test-dir build --output-on-failure -j "$jobs" "$@"
+  exit 0
+fi
+ctest --test-dir build --output-on-failure -j "$jobs" -LE validation
+if [ "${1:-}" = "--quick" ]; then exit 0; fi
+
+echo "== sanitizer build (ASan + UBSan, clang) and fuzzing"
+CC=clang CXX=clang++ cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+  -DLUBDYN_SANITIZE=ON -DLUBDYN_FUZZ=ON > build-asan.configure.log
+cmake --build build-asan -j "$jobs" --target lubdyn_unit_tests lubdyn lubdyn_config_fuzzer
+# The slowest end-to-end tests (campaigns, CVODE resume, long synthetic series) are covered by
+# the release run above; under the sanitizers the unit and CLI tests below suffice.
+OMP_THREAD_LIMIT=1 OPENBLAS_NUM_THREADS=1 ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 \
+  build-asan/tests/lubdyn_unit_tests \
+  --gtest_filter='-CampaignCli.*:Restart.Cvode*:Analysis.Ballistic*:Analysis.VelocityAuto*'
+corpus="$(mktemp -d)"
+cp fuzz/corpus/config/* "$corpus"/
+build-asan/fuzz/lubdyn_config_fuzzer "$corpus" -max_total_time=30 -max_len=4096 -print_final_stats=1 2>&1 | tail -4
+rm -rf "$corpus"
+echo "sanitizer and fuzz stages passed"

@@ -14,6 +14,7 @@ add_executable(lubdyn_unit_tests
   test_restart.cpp
   test_analysis.cpp
   test_campaign.cpp
+  test_reliability.cpp
 )
 target_compile_options(lubdyn_unit_tests PRIVATE ${LUBDYN_WARNINGS})
 target_compile_definitions(lubdyn_unit_tests PRIVATE LUBDYN_EXECUTABLE="$<TARGET_FILE:lubdyn>"

@@ -22,9 +22,10 @@ Eigen::VectorXd disturbance_with(mobility::SolverOptions solver, const std::vect
 
 // φ = 0.4 in a box of 10 (N = 95) after overlap removal: many lubricated pairs, some in
 // contact (Hertz), gaps down to 2(ε − δ) and one pair pushed to h = 1e-5 to stress the
-// conditioning. CG is run to a relative residual of 1e-13; with a condition number below
-// ~1e4 here the solution error is then below ~1e-9 relative, the tolerance used. The direct
-// solvers agree to rounding × condition number, far inside it.
+// conditioning. Bound: ‖x − x*‖/‖x*‖ ≤ κ ‖r‖/‖b‖, with κ = λ_max/λ_min ≤ 1e5 here (drag
+// gives λ_min ≥ 1; the squeeze mode of the h = 1e-5 pair gives λ_max ≈ 1/(2h) = 5e4, doubled
+// for the other pairs of the same spheres). CG runs to ‖r‖/‖b‖ = 1e-13, hence 1e-8 relative
+// (2-norm); the direct solvers are bounded by κ × 1e-16 × a few, so 1e-10.
 TEST(Solvers, CholmodKluAndCgAgreeOnManyBodySystem) {
   const double l = 10.0;
   auto x = simulation::random_sequential_placement(95, l, 0.8, 7).positions;
@@ -41,10 +42,9 @@ TEST(Solvers, CholmodKluAndCgAgreeOnManyBodySystem) {
   const Eigen::VectorXd a = disturbance_with(cholmod, x, l, 0.3);
   const Eigen::VectorXd b = disturbance_with(klu, x, l, 0.3);
   const Eigen::VectorXd c = disturbance_with(cg, x, l, 0.3);
-  const double scale = a.cwiseAbs().maxCoeff();
-  ASSERT_GT(scale, 0.0);
-  EXPECT_LE((a - b).cwiseAbs().maxCoeff(), 1e-10 * scale);
-  EXPECT_LE((a - c).cwiseAbs().maxCoeff(), 1e-9 * scale);
+  ASSERT_GT(a.norm(), 0.0);
+  EXPECT_LE((a - b).norm(), 1e-10 * a.norm());
+  EXPECT_LE((a - c).norm(), 1e-8 * a.norm());
 }
 
 TEST(Solvers, CgReportsNonConvergence) {

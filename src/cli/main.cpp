@@ -83,6 +83,12 @@ int main(int argc, char** argv) {
   } catch (const lubdyn::simulation::Interrupted& e) {
     std::fprintf(stderr, "lubdyn: %s\n", e.what());
     return 128 + e.signal();
+  } catch (const lubdyn::simulation::OverlapError& e) {
+    std::fprintf(stderr, "lubdyn: numerical fault: %s\n", e.what());
+    return 4;
+  } catch (const lubdyn::simulation::NumericalStop& e) {
+    std::fprintf(stderr, "lubdyn: numerical fault: %s\n", e.what());
+    return 4;
   } catch (const lubdyn::io::ConfigError& e) {
     for (const auto& line : e.lines()) std::fprintf(stderr, "%s\n", line.c_str());
     return 2;

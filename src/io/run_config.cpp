@@ -67,9 +67,10 @@ void read_common(ConfigReader& r, CommonConfig& c, const std::string& default_ou
     c.model.solver.cg_tolerance = r.number("solver", "tolerance", 1e-10, Range::open(0.0, 1.0));
     c.model.solver.cg_max_iterations =
         static_cast<int>(r.integer("solver", "max_iterations", 20000, Range::closed(1, 1e9)));
+    c.model.solver.fallback_to_direct = r.choice("solver", "fallback", "none", {"none", "cholmod"}) == "cholmod";
   } else {
     c.model.solver.kind = solver == "klu" ? mobility::SolverKind::klu : mobility::SolverKind::cholmod;
-    for (const char* k : {"tolerance", "max_iterations"})
+    for (const char* k : {"tolerance", "max_iterations", "fallback"})
       r.reject_if_present("solver", k, "only used with solver.kind = \"cg\"");
   }
 

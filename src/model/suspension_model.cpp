@@ -45,7 +45,8 @@ void SuspensionModel::evaluate(double strain, const double* x, double* dxdt) {
   for (std::size_t k = 0; k < state_size(); ++k)
     if (!std::isfinite(x[k]))
       throw NumericalFault("non-finite position of particle " + std::to_string(k / 3) +
-                           " at strain " + std::to_string(strain));
+                               " at strain " + std::to_string(strain),
+                           {static_cast<int>(k / 3)});
   ensure_neighbour_list(strain, x);
 
   const auto& law = parameters_.contact;
@@ -60,8 +61,12 @@ void SuspensionModel::evaluate(double strain, const double* x, double* dxdt) {
     const PairGeometry g = pair_geometry(i, j, x, strain);
     if (!(g.gap > -2.0))
       throw NumericalFault("particles " + std::to_string(i) + " and " + std::to_string(j) +
-                           " coincide at strain " + std::to_string(strain));
-    min_gap_ = std::min(min_gap_, g.gap);
+                               " coincide at strain " + std::to_string(strain),
+                           {i, j});
+    if (g.gap < min_gap_) {
+      min_gap_ = g.gap;
+      min_gap_pair_ = {i, j};
+    }
     if (g.gap <= parameters_.lubrication_cutoff) {
       if (gap_guard_.floored(g.gap)) ++counters_.gap_floor_uses;
       const double h = gap_guard_.effective_gap(g.gap);
@@ -89,12 +94,24 @@ void SuspensionModel::evaluate(double strain, const double* x, double* dxdt) {
     }
   }
 
-  const mobility::SolveStats stats = solver_->solve(resistance_, rhs_, solution_);
+  mobility::SolveStats stats;
+  try {
+    stats = solver_->solve(resistance_, rhs_, solution_);
+  } catch (const mobility::SolveError& e) {
+    if (!parameters_.solver.fallback_to_direct) throw;
+    // solver.fallback = "cholmod": a solve CG could not finish is redone directly.
+    if (!fallback_solver_) fallback_solver_ = mobility::make_mobility_solver({});
+    fallback_solver_->solve(resistance_, rhs_, solution_);
+    ++counters_.solver_fallbacks;
+  }
   ++counters_.mobility_solves;
   counters_.cg_iterations += stats.iterations;
-  if (!solution_.allFinite())
-    throw NumericalFault("mobility solve returned a non-finite velocity at strain " +
-                         std::to_string(strain));
+  if (!solution_.allFinite()) {
+    std::vector<int> bad;
+    for (int p = 0; p < particles_; ++p)
+      if (!solution_.segment<6>(6 * p).allFinite()) bad.push_back(p);
+    throw NumericalFault("mobility solve returned a non-finite velocity at strain " + std::to_string(strain), bad);
+  }
 
   for (int p = 0; p < particles_; ++p) {
     const Vec3 u = geometry::imposed_velocity(position_of(x, p)) + solution_.segment<3>(6 * p);

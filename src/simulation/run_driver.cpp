@@ -4,6 +4,7 @@
 #include <chrono>
 #include <cmath>
 #include <csignal>
+#include <cstdlib>
 #include <filesystem>
 #include <optional>
 
@@ -196,21 +197,24 @@ class RunDriver {
     for (;;) {
       if (progress_.production && progress_.next_frame <= frame_count() &&
           std::abs(progress_.strain - frame_time(progress_.next_frame)) <= tolerance()) {
-        write_frame();
+        guarded(wall_start, [&] { write_frame(); });
         ++progress_.next_frame;
       }
       if (progress_.production && progress_.strain >= end_strain() - tolerance()) break;
       const double before = progress_.strain;
       const double nc_before = contacts_per_particle();
-      progress_.strain = integrator_->step(*model_, before, *state_, next_target());
+      inject_fault();
+      guarded(wall_start, [&] { progress_.strain = integrator_->step(*model_, before, *state_, next_target()); });
       ++progress_.steps;
 
       const double gap = model_->min_gap();
       if (gap < -config_.max_overlap) {
-        write_checkpoint(seconds_since(wall_start), "checkpoint_failed_state.h5");
-        throw OverlapError("overlap of depth " + std::to_string(-gap) + " exceeds lubrication.max_overlap = " +
-                           std::to_string(config_.max_overlap) + " at strain " + std::to_string(progress_.strain) +
-                           " (state written to checkpoint_failed_state.h5; last good checkpoint kept)");
+        const auto [i, j] = model_->min_gap_pair();
+        fail(wall_start, "overlap",
+             "overlap of depth " + std::to_string(-gap) + " between particles " + std::to_string(i) + " and " +
+                 std::to_string(j) + " exceeds lubrication.max_overlap = " + std::to_string(config_.max_overlap) +
+                 " at strain " + std::to_string(progress_.strain),
+             {i, j});
       }
       if (progress_.production) {
         progress_.contacts_integral += nc_before * (progress_.strain - before);
@@ -248,6 +252,58 @@ class RunDriver {
   }
 
   /// 0 while an auto warm-up has not ended (length unknown).
+  /// Run `work` (which solves for velocities), turning numerical faults into a stop.
+  template <typename Work>
+  void guarded(std::chrono::steady_clock::time_point wall_start, Work&& work) {
+    try {
+      work();
+    } catch (const model::NumericalFault& e) {
+      fail(wall_start, "numerical", e.what(), e.particles());
+    } catch (const mobility::SolveError& e) {
+      fail(wall_start, "solver", e.what(), {});
+    }
+  }
+
+  /// Stop on a numerical fault: DIR/failure.json names the step, strain and particles; the
+  /// state reached goes to DIR/checkpoint_failed_state.h5; DIR/checkpoint.h5 (the last good
+  /// one) is left as it was.
+  [[noreturn]] void fail(std::chrono::steady_clock::time_point wall_start, const std::string& kind,
+                         const std::string& what, const std::vector<int>& particles) {
+    nlohmann::json diagnostic = {{"kind", kind}, {"error", what}, {"strain", progress_.strain},
+                                 {"step", progress_.steps}, {"particles", particles}};
+    nlohmann::json pairs = nlohmann::json::array();
+    for (const auto& c : model_->contacts())
+      for (int p : particles)
+        if (c.second.i == p || c.second.j == p) pairs.push_back({c.second.i, c.second.j});
+    diagnostic["contacts_of_those_particles"] = pairs;
+    std::string note = " (diagnostic in " + path("failure.json");
+    try {
+      io::write_json_atomically(path("failure.json"), diagnostic);
+      write_checkpoint(seconds_since(wall_start), "checkpoint_failed_state.h5");
+      note += ", state reached in " + path("checkpoint_failed_state.h5");
+    } catch (const std::exception& e) {
+      note += std::string("; the failed state could not be saved: ") + e.what();
+    }
+    note += fs::exists(path("checkpoint.h5")) ? "; last good checkpoint kept)" : ")";
+    if (kind == "overlap") throw OverlapError(what + note);
+    throw NumericalStop(what + note);
+  }
+
+  /// Test hook: LUBDYN_FAULT_INJECTION="nan@STEP" puts a NaN into the state before step STEP,
+  /// "overlap@STEP" moves particle 1 half into particle 0 (ARCHITECTURE.md, reliability tests).
+  void inject_fault() {
+    static const char* spec = std::getenv("LUBDYN_FAULT_INJECTION");
+    if (!spec) return;
+    const std::string text(spec);
+    const auto at = text.find('@');
+    if (at == std::string::npos || std::stoll(text.substr(at + 1)) != progress_.steps) return;
+    const std::string what = text.substr(0, at);
+    double* x = state_->data();
+    if (what == "nan") x[4] = std::nan("");
+    if (what == "overlap")
+      for (int a = 0; a < 3; ++a) x[3 + a] = x[a] + (a == 0 ? 1.0 : 0.0);
+  }
+
   double total_strain_estimate() const {
     if (config_.run.auto_warmup)
       return progress_.production ? progress_.production_start - start_strain_ + config_.run.strain : 0.0;
@@ -369,6 +425,7 @@ class RunDriver {
         {"contact_onsets", counters.contact_onsets},
         {"contact_losses", counters.contact_losses},
         {"cutoff_crossings_located", counters.cutoff_crossings},
+        {"solver_fallbacks", counters.solver_fallbacks},
         {"neighbour_list_builds", model_->neighbour_list().builds()},
         {"placement_radius", placement_radius_},
         {"overlap_removal_sweeps", overlap_sweeps_},

@@ -17,6 +17,7 @@ struct SolverOptions {
   SolverKind kind = SolverKind::cholmod;
   double cg_tolerance = 1e-10;   // relative residual |r|/|b| (cg only)
   int cg_max_iterations = 20000;  // cg only
+  bool fallback_to_direct = false;  // cg only: redo a failed solve with CHOLMOD
 };
 
 /// A solve that could not be completed (matrix not positive definite, CG not converged, ...).

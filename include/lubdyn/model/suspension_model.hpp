@@ -56,6 +56,7 @@ struct ModelCounters {
   std::int64_t contact_onsets = 0;
   std::int64_t contact_losses = 0;
   std::int64_t cutoff_crossings = 0;  // located by events (CVODE)
+  std::int64_t solver_fallbacks = 0;  // CG solves redone by CHOLMOD (solver.fallback)
 };
 
 /// Everything of the model's state that is not in the integrator state (checkpoints).
@@ -73,10 +74,16 @@ struct ModelSnapshot {
   std::vector<double> last_solution;  // warm start of iterative solvers
 };
 
-/// NaN/Inf in the state or the solution: the run cannot go on.
+/// NaN/Inf in the state or the solution: the run cannot go on. `particles()` lists those
+/// involved (for the diagnostic file).
 class NumericalFault : public std::runtime_error {
  public:
-  using std::runtime_error::runtime_error;
+  NumericalFault(const std::string& what, std::vector<int> particles)
+      : std::runtime_error(what), particles_(std::move(particles)) {}
+  const std::vector<int>& particles() const { return particles_; }
+
+ private:
+  std::vector<int> particles_;
 };
 
 class SuspensionModel final : public integrators::DynamicsModel {
@@ -117,8 +124,9 @@ class SuspensionModel final : public integrators::DynamicsModel {
   Vec3 angular_velocity(int i) const;
   /// Smallest gap among neighbour pairs at (strain, x), without a solve.
   double minimum_gap(double strain, const double* x);
-  /// Smallest gap among neighbour pairs in the most recent evaluation.
+  /// Smallest gap among neighbour pairs in the most recent evaluation, and that pair.
   double min_gap() const { return min_gap_; }
+  std::pair<int, int> min_gap_pair() const { return min_gap_pair_; }
   /// Contacts registered at the last step boundary.
   const std::unordered_map<std::uint64_t, Contact>& contacts() const { return contacts_; }
   /// The registered contacts sorted by (i, j), with gap, normal and ΔU_t evaluated at
@@ -154,6 +162,8 @@ class SuspensionModel final : public integrators::DynamicsModel {
   Eigen::VectorXd solution_;
   std::unordered_map<std::uint64_t, Contact> contacts_;
   double min_gap_ = 0.0;
+  std::pair<int, int> min_gap_pair_{-1, -1};
+  std::unique_ptr<mobility::MobilitySolver> fallback_solver_;  // CHOLMOD when CG fails
   ModelCounters counters_;
   static constexpr std::uint64_t kFreeSlot = ~std::uint64_t{0};
   std::vector<std::uint64_t> slot_pair_;                 // pair key per slot, or kFreeSlot

@@ -16,6 +16,12 @@ class OverlapError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+/// The run stopped on a numerical fault (NaN/Inf, a solve that failed); see failure.json.
+class NumericalStop : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
 /// The run stopped on SIGTERM/SIGINT after writing a checkpoint; `signal()` is the number.
 class Interrupted : public std::runtime_error {
  public:
