@@ -163,10 +163,13 @@ TEST_F(CampaignCli, KilledCampaignResumesWithSameTable) {
   posix_spawnattr_setpgroup(&attr, 0);
   pid_t pid;
   ASSERT_EQ(posix_spawn(&pid, exe.c_str(), nullptr, &attr, argv.data(), environ), 0);
+  // Wait until Snakemake has finished the first run *and* its analysis (so that it has
+  // recorded the run job as complete), then kill while the next jobs are under way.
   const fs::path first = dir / "killed" / "runs" / "friction-0_seed-1" / "summary.json";
-  for (int k = 0; k < 6000 && !fs::exists(first); ++k) std::this_thread::sleep_for(std::chrono::milliseconds(10));
-  ASSERT_TRUE(fs::exists(first));
-  std::this_thread::sleep_for(std::chrono::milliseconds(300));  // the next run is under way
+  const fs::path first_analysis = dir / "killed" / "runs" / "friction-0_seed-1" / "analysis" / "analysis.json";
+  for (int k = 0; k < 12000 && !fs::exists(first_analysis); ++k) std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  ASSERT_TRUE(fs::exists(first_analysis));
+  std::this_thread::sleep_for(std::chrono::milliseconds(300));
   kill(-pid, SIGKILL);
   int status;
   waitpid(pid, &status, 0);
