@@ -163,21 +163,31 @@ TEST_F(CampaignCli, KilledCampaignResumesWithSameTable) {
   posix_spawnattr_setpgroup(&attr, 0);
   pid_t pid;
   ASSERT_EQ(posix_spawn(&pid, exe.c_str(), nullptr, &attr, argv.data(), environ), 0);
-  // Wait until Snakemake has finished the first run *and* its analysis (so that it has
-  // recorded the run job as complete), then kill while the next jobs are under way.
-  const fs::path first = dir / "killed" / "runs" / "friction-0_seed-1" / "summary.json";
-  const fs::path first_analysis = dir / "killed" / "runs" / "friction-0_seed-1" / "analysis" / "analysis.json";
-  for (int k = 0; k < 12000 && !fs::exists(first_analysis); ++k) std::this_thread::sleep_for(std::chrono::milliseconds(10));
-  ASSERT_TRUE(fs::exists(first_analysis));
-  std::this_thread::sleep_for(std::chrono::milliseconds(300));
+  // Wait until some run has finished and Snakemake has moved on to another run, which has
+  // written a checkpoint but not finished: kill then (mid-run, the finished one recorded).
+  const fs::path runs = dir / "killed" / "runs";
+  fs::path finished;
+  auto another_run_mid_way = [&] {
+    if (!fs::exists(runs)) return false;
+    fs::path done, busy;
+    for (const auto& entry : fs::directory_iterator(runs)) {
+      if (fs::exists(entry.path() / "summary.json")) done = entry.path();
+      else if (fs::exists(entry.path() / "checkpoint.h5")) busy = entry.path();
+    }
+    if (done.empty() || busy.empty()) return false;
+    finished = done / "summary.json";
+    return true;
+  };
+  for (int k = 0; k < 12000 && !another_run_mid_way(); ++k) std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  ASSERT_TRUE(another_run_mid_way());
   kill(-pid, SIGKILL);
   int status;
   waitpid(pid, &status, 0);
   ASSERT_FALSE(fs::exists(dir / "killed" / "campaign.csv"));
-  const auto stamp = fs::last_write_time(first);
+  const auto stamp = fs::last_write_time(finished);
   const auto r = testing::run_lubdyn("campaign " + file.string() + " --jobs 1 --quiet --out " + (dir / "killed").string(), dir);
   ASSERT_EQ(r.status, 0) << r.err;
-  EXPECT_EQ(stamp, fs::last_write_time(first)) << "a finished run was redone";
+  EXPECT_EQ(stamp, fs::last_write_time(finished)) << "a finished run was redone: " << finished;
   EXPECT_EQ(table_without_timing(dir / "whole" / "campaign.csv"), table_without_timing(dir / "killed" / "campaign.csv"));
 }
 
