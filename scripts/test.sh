@@ -22,11 +22,11 @@ echo "== sanitizer build (ASan + UBSan, clang) and fuzzing"
 CC=clang CXX=clang++ cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=RelWithDebInfo \
   -DLUBDYN_SANITIZE=ON -DLUBDYN_FUZZ=ON > build-asan.configure.log
 cmake --build build-asan -j "$jobs" --target lubdyn_unit_tests lubdyn lubdyn_config_fuzzer
-# The slowest end-to-end tests (campaigns, CVODE resume, long synthetic series) are covered by
+# The slowest end-to-end tests (campaigns, restarts, the smoke run, long synthetic series) are covered by
 # the release run above; under the sanitizers the unit and CLI tests below suffice.
-OMP_THREAD_LIMIT=1 OPENBLAS_NUM_THREADS=1 ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 \
+OMP_THREAD_LIMIT=1 OPENBLAS_NUM_THREADS=1 KMP_WARNINGS=0 ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 \
   build-asan/tests/lubdyn_unit_tests \
-  --gtest_filter='-CampaignCli.*:Restart.Cvode*:Analysis.Ballistic*:Analysis.VelocityAuto*'
+  --gtest_filter='-CampaignCli.*:Restart.*:SmokeRun.*:Analysis.RandomWalk*:Analysis.Ballistic*:Analysis.VelocityAuto*'
 corpus="$(mktemp -d)"
 cp fuzz/corpus/config/* "$corpus"/
 build-asan/fuzz/lubdyn_config_fuzzer "$corpus" -max_total_time=30 -max_len=4096 -print_final_stats=1 2>&1 | tail -4

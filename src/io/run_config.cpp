@@ -145,7 +145,7 @@ RunConfig parse_run_config(const nlohmann::json& root, const std::string& file) 
   } else {
     run.warmup_strain = r.number("run", "warmup_strain", 0.0, Range::non_negative());
   }
-  run.steady_state_window = r.number("run", "steady_state_window", 2.0, Range::positive());
+  run.steady_state_window = r.number("run", "steady_state_window", 5.0, Range::positive());
   run.steady_state_tolerance = r.number("run", "steady_state_tolerance", 0.02, Range::open(0.0, 1.0));
   run.max_warmup_strain = r.number("run", "max_warmup_strain", 200.0, Range::positive());
   run.strain = r.number("run", "strain", std::nullopt, Range::positive());

@@ -32,7 +32,7 @@ struct ParticlesConfig {
 
 struct RunPhaseConfig {
   bool auto_warmup = false;            // warmup_strain = "auto"
-  double steady_state_window = 2.0;    // strain per averaging window (auto warm-up)
+  double steady_state_window = 5.0;    // strain per averaging window (auto warm-up)
   double steady_state_tolerance = 0.02;  // relative agreement of successive windows
   double max_warmup_strain = 200.0;    // auto warm-up gives up here (error)
   double warmup_strain = 0.0;
