@@ -151,6 +151,19 @@ TEST_F(ReliabilityWithRun, NanInStateStopsKeepsCheckpointAndResumes) {
             nlohmann::json::parse(content(dir_ / "good" / "summary.json"))["mobility_solves"]);
 }
 
+// --force into the directory of a finished run: its completion marker goes first, so a new
+// run that then fails does not leave the old summary.json looking like its result.
+TEST_F(ReliabilityWithRun, ForcedRerunThatFailsLeavesNoStaleSummary) {
+  const auto out = dir_ / "rerun";
+  fs::copy(dir_ / "good", out, fs::copy_options::recursive);
+  ASSERT_TRUE(fs::exists(out / "summary.json"));
+  testing::write_text(dir_ / "rerun.json", small_run(out).dump());
+  const auto r = run_with_env("nan@10", "run --quiet --force " + (dir_ / "rerun.json").string(), dir_);
+  EXPECT_EQ(r.status, 4) << r.err;
+  EXPECT_FALSE(fs::exists(out / "summary.json"));
+  EXPECT_FALSE(fs::exists(out / "checkpoint.h5.prev"));
+}
+
 TEST_F(ReliabilityWithRun, OverlapBeyondLimitNamesThePair) {
   const auto out = dir_ / "overlap";
   testing::write_text(dir_ / "overlap.json", small_run(out).dump());

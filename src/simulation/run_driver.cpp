@@ -105,6 +105,13 @@ class RunDriver {
   }
 
   void prepare_fresh() {
+    // A fresh run into a used directory (--force): earlier completion markers, diagnostics
+    // and checkpoints would describe another run, so they go before anything is written.
+    for (const char* stale : {"summary.json", "failure.json", "checkpoint.h5", "checkpoint.h5.prev",
+                              "checkpoint_failed_state.h5", "checkpoint_failed_state.h5.prev"}) {
+      std::error_code ec;
+      fs::remove(path(stale), ec);
+    }
     std::vector<double> initial;
     int particles = config_.particles.count;
     volume_fraction_ = config_.particles.volume_fraction;
