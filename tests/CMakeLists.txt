@@ -38,6 +38,7 @@ set_tests_properties(h5md_readers PROPERTIES ENVIRONMENT "OMP_THREAD_LIMIT=1;OPE
 file(GLOB _run_configs ${PROJECT_SOURCE_DIR}/configs/*.json ${PROJECT_SOURCE_DIR}/configs/paper/*.json
      ${PROJECT_SOURCE_DIR}/bench/configs/*.json ${PROJECT_SOURCE_DIR}/validation/adaptive/make_initial_state.json
      ${PROJECT_SOURCE_DIR}/validation/steady_state/*.json)
+list(FILTER _run_configs EXCLUDE REGEX "results\\.json$")  # measured figures, not configs
 foreach(_c IN LISTS _run_configs)
   file(RELATIVE_PATH _name ${PROJECT_SOURCE_DIR} ${_c})
   add_test(NAME "config_check:${_name}" COMMAND lubdyn run --check ${_c} WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})

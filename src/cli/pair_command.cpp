@@ -17,7 +17,6 @@ int pair_command(const PairArguments& args) {
   io::prepare_output_directory(dir, args.force);
   simulation::PairOptions options;
   options.output_dir = dir;
-  options.quiet = args.quiet;
   const auto result = simulation::run_pair(config, options);
   if (!args.quiet) {
     const auto& s = result.summary;

@@ -17,7 +17,6 @@ class AdamsBashforth4 final : public Integrator {
   AdamsBashforth4(double dt, std::size_t size, const SundialsContext& context);
 
   double step(DynamicsModel& model, double strain, StateVector& state, double target) override;
-  const StateVector& last_velocities() const override { return *history_[0]; }
   IntegratorStats stats() const override { return stats_; }
   IntegratorSnapshot snapshot() const override;
   void restore(const IntegratorSnapshot& snapshot) override;

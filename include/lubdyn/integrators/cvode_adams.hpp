@@ -46,7 +46,6 @@ class CvodeAdams final : public Integrator {
   CvodeAdams& operator=(const CvodeAdams&) = delete;
 
   double step(DynamicsModel& model, double strain, StateVector& state, double target) override;
-  const StateVector& last_velocities() const override { return velocities_; }
   IntegratorStats stats() const override;
   /// CVODE's history is not restored: a resumed run restarts the method at order 1 from the
   /// checkpointed state (so it agrees to the tolerance, not bit for bit). Counters are kept.

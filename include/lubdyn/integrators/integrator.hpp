@@ -35,8 +35,6 @@ class Integrator {
   /// Take one step from `strain` (never past `target`); returns the new strain. `state` is
   /// updated in place and end_step() has been called on the model when this returns.
   virtual double step(DynamicsModel& model, double strain, StateVector& state, double target) = 0;
-  /// Velocities dx/dγ at the start of the most recent step (from begin_step).
-  virtual const StateVector& last_velocities() const = 0;
   virtual IntegratorStats stats() const = 0;
   virtual IntegratorSnapshot snapshot() const = 0;
   /// Restore a snapshot of the same kind and state size (throws otherwise).

@@ -30,7 +30,6 @@ struct PairResult {
 
 struct PairOptions {
   std::string output_dir;  // empty: write nothing
-  bool quiet = true;
 };
 
 /// Run the collision; with an output_dir writes pair.csv and summary.json (last).
