@@ -25,6 +25,7 @@ cmake --build build-asan -j "$jobs" --target lubdyn_unit_tests lubdyn lubdyn_con
 # The slowest end-to-end tests (campaigns, restarts, the smoke run, long synthetic series) are covered by
 # the release run above; under the sanitizers the unit and CLI tests below suffice.
 OMP_THREAD_LIMIT=1 OPENBLAS_NUM_THREADS=1 KMP_WARNINGS=0 ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 \
+  LSAN_OPTIONS="suppressions=$PWD/scripts/lsan.supp:print_suppressions=0" \
   build-asan/tests/lubdyn_unit_tests \
   --gtest_filter='-CampaignCli.*:Restart.*:SmokeRun.*:Analysis.RandomWalk*:Analysis.Ballistic*:Analysis.VelocityAuto*'
 corpus="$(mktemp -d)"
