@@ -11,6 +11,7 @@ add_library(lubdyn_core
   mobility/cholmod_solver.cpp
   mobility/klu_solver.cpp
   mobility/cg_solver.cpp
+  mobility/near_contact_preconditioner.cpp
   mobility/mobility_solver.cpp
   mobility/threading.cpp
   model/suspension_model.cpp

@@ -101,6 +101,16 @@ TEST(Config, KeysOfTheOtherIntegratorOrSolverAreRefused) {
   json e = valid_run();
   e["solver"] = {{"kind", "lu"}};
   EXPECT_NE(first_error(e).find("solver.kind: must be one of"), std::string::npos);
+  json f = valid_run();
+  f["solver"] = {{"kind", "klu"}, {"preconditioner", "near_contact"}};
+  EXPECT_NE(first_error(f).find("solver.preconditioner: only used with solver.kind = \"cg\""), std::string::npos);
+  json g = valid_run();
+  g["solver"] = {{"kind", "cg"}, {"coupling_gap", 0.01}};
+  EXPECT_NE(first_error(g).find("solver.coupling_gap: only used with solver.preconditioner = \"near_contact\""),
+            std::string::npos);
+  json h = valid_run();
+  h["solver"] = {{"kind", "cg"}, {"preconditioner", "near_contact"}, {"coupling_gap", 0.0}};
+  EXPECT_NE(first_error(h).find("solver.coupling_gap"), std::string::npos);
 }
 
 TEST(Config, MissingRequiredKeyAndBothCountAndFraction) {

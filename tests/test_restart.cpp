@@ -105,6 +105,39 @@ TEST_F(Restart, SigkillThenResumeIsBitwiseIdentical) {
   EXPECT_EQ(j2.at("segments").get<int>(), 2);
 }
 
+// The near-contact CG reuses its preconditioner factor across steps; that factor is not in the
+// checkpoint, so every checkpoint makes the solver forget it. A run stopped at a checkpoint
+// (here: it ends at strain 0.3, where the uninterrupted run writes a periodic checkpoint) and
+// extended with --resume must then give the uninterrupted run's frames bit for bit.
+TEST_F(Restart, NearContactCgRunExtendedByResumeIsBitwiseIdentical) {
+  const nlohmann::json ab4 = {{"kind", "ab4"}, {"dt", 2e-4}};
+  const nlohmann::json cg = {{"kind", "cg"}, {"preconditioner", "near_contact"}, {"tolerance", 1e-6}};
+  auto whole = config_for(base_ / "nc-whole", ab4);
+  whole["solver"] = cg;
+  testing::write_text(base_ / "nc-whole.json", whole.dump());
+  ASSERT_EQ(testing::run_lubdyn("run --quiet " + (base_ / "nc-whole.json").string(), base_).status, 0);
+  auto part = config_for(base_ / "nc-part", ab4);
+  part["solver"] = cg;
+  part["run"]["strain"] = 0.2;  // + 0.1 warm-up: ends at the periodic checkpoint at 0.3
+  testing::write_text(base_ / "nc-part.json", part.dump());
+  ASSERT_EQ(testing::run_lubdyn("run --quiet " + (base_ / "nc-part.json").string(), base_).status, 0);
+  part["run"]["strain"] = 0.5;
+  testing::write_text(base_ / "nc-part.json", part.dump());
+  const auto r = testing::run_lubdyn("run --quiet --resume " + (base_ / "nc-part.json").string(), base_);
+  ASSERT_EQ(r.status, 0) << r.err;
+  for (const char* set : {"/particles/all/position/value", "/particles/all/velocity/value",
+                          "/particles/all/angular_velocity/value"}) {
+    const auto a = read_all(base_ / "nc-whole" / "trajectory.h5", set);
+    const auto b = read_all(base_ / "nc-part" / "trajectory.h5", set);
+    ASSERT_EQ(a.size(), b.size()) << set;
+    EXPECT_TRUE(a == b) << set << " differs after resume";
+  }
+  std::ifstream s1(base_ / "nc-whole" / "summary.json"), s2(base_ / "nc-part" / "summary.json");
+  const auto j1 = nlohmann::json::parse(s1), j2 = nlohmann::json::parse(s2);
+  EXPECT_EQ(j1.at("cg_iterations"), j2.at("cg_iterations"));
+  EXPECT_EQ(j1.at("preconditioner_factorizations"), j2.at("preconditioner_factorizations"));
+}
+
 TEST_F(Restart, SigtermWritesCheckpointAndExitsNonZero) {
   const fs::path out = base_ / "terminated";
   testing::write_text(base_ / "t.json", config_for(out, {{"kind", "ab4"}, {"dt", 2e-4}}).dump());

@@ -39,7 +39,8 @@ void write_file(const std::string& path, const Checkpoint& c) {
   const auto& k = m.counters;
   hdf5::write_dataset<std::int64_t>(model, "counters",
                                     {k.mobility_solves, k.gap_floor_uses, k.cg_iterations, k.contact_onsets,
-                                     k.contact_losses, k.cutoff_crossings, k.solver_fallbacks},
+                                     k.contact_losses, k.cutoff_crossings, k.solver_fallbacks,
+                                     k.preconditioner_factorizations},
                                     {});
   hdf5::write_dataset(model, "neighbour_reference", m.neighbour_reference, {});
   hdf5::write_dataset<double>(model, "neighbour_reference_strain", {m.neighbour_reference_strain}, {});
@@ -98,8 +99,9 @@ Checkpoint read_checkpoint(const std::string& path) {
                                   Vec3(springs[3 * k], springs[3 * k + 1], springs[3 * k + 2]),
                                   static_cast<int>(regimes[k])});
     const auto counters = hdf5::read_dataset<std::int64_t>(model, "counters");
-    if (counters.size() != 7) throw CheckpointError("model counters have the wrong size");
-    c.model.counters = {counters[0], counters[1], counters[2], counters[3], counters[4], counters[5], counters[6]};
+    if (counters.size() != 8) throw CheckpointError("model counters have the wrong size");
+    c.model.counters = {counters[0], counters[1], counters[2], counters[3],
+                        counters[4], counters[5], counters[6], counters[7]};
     c.model.neighbour_reference = hdf5::read_dataset<double>(model, "neighbour_reference");
     c.model.neighbour_reference_strain = hdf5::read_dataset<double>(model, "neighbour_reference_strain").at(0);
     c.model.neighbour_builds = hdf5::read_dataset<std::int64_t>(model, "neighbour_builds").at(0);

@@ -68,9 +68,17 @@ void read_common(ConfigReader& r, CommonConfig& c, const std::string& default_ou
     c.model.solver.cg_max_iterations =
         static_cast<int>(r.integer("solver", "max_iterations", 20000, Range::closed(1, 1e9)));
     c.model.solver.fallback_to_direct = r.choice("solver", "fallback", "none", {"none", "cholmod"}) == "cholmod";
+    const bool near_contact =
+        r.choice("solver", "preconditioner", "block_jacobi", {"block_jacobi", "near_contact"}) == "near_contact";
+    c.model.solver.cg_preconditioner =
+        near_contact ? mobility::CgPreconditioner::near_contact : mobility::CgPreconditioner::block_jacobi;
+    if (near_contact)
+      c.model.solver.coupling_gap = r.number("solver", "coupling_gap", 0.02, Range::open(0.0, 1.0));
+    else
+      r.reject_if_present("solver", "coupling_gap", "only used with solver.preconditioner = \"near_contact\"");
   } else {
     c.model.solver.kind = solver == "klu" ? mobility::SolverKind::klu : mobility::SolverKind::cholmod;
-    for (const char* k : {"tolerance", "max_iterations", "fallback"})
+    for (const char* k : {"tolerance", "max_iterations", "fallback", "preconditioner", "coupling_gap"})
       r.reject_if_present("solver", k, "only used with solver.kind = \"cg\"");
   }
 

@@ -1,12 +1,16 @@
-// Preconditioned conjugate gradients (Eigen) with a 6×6 block-Jacobi preconditioner, warm
-// started from the previous solution (NOTES.md: ~40 ms at N = 859, thousands of iterations
-// once gaps reach 1e-6 — the direct solvers are the default for that reason).
+// Preconditioned conjugate gradients, warm started from the previous solution:
+// - Eigen's CG with a 6×6 block-Jacobi preconditioner (NOTES.md: ~40 ms at N = 859, thousands
+//   of iterations once gaps reach 1e-6);
+// - our PCG loop with the near-contact Cholesky preconditioner (near_contact_preconditioner.hpp),
+//   which takes the 1/h stiffness of the nearly touching pairs out of the iteration.
+// Both stop at ‖b − A x‖ ≤ tolerance ‖b‖ (Eigen's criterion).
 #include <Eigen/IterativeLinearSolvers>
 #include <Eigen/LU>
 
 #include <vector>
 
 #include "mobility_backends.hpp"
+#include "near_contact_preconditioner.hpp"
 
 namespace lubdyn::mobility {
 namespace {
@@ -82,7 +86,100 @@ class CgSolver final : public MobilitySolver {
   Eigen::ConjugateGradient<SparseMatrix, Eigen::Lower | Eigen::Upper, BlockJacobiPreconditioner> cg_;
 };
 
+/// y = A x for the resistance matrix, which stores both triangles: column j of A is also its
+/// row j, so y_j is the dot product of column j with x — independent per j, hence split over
+/// the OpenMP threads without write conflicts (Eigen's column-major product scatters instead).
+void symmetric_product(const SparseMatrix& a, const Eigen::VectorXd& x, Eigen::VectorXd& y) {
+  const int n = static_cast<int>(a.cols());
+  const int* outer = a.outerIndexPtr();
+  const int* inner = a.innerIndexPtr();
+  const double* values = a.valuePtr();
+  const double* xv = x.data();
+  double* yv = y.data();
+#pragma omp parallel for schedule(static)
+  for (int j = 0; j < n; ++j) {
+    double sum = 0.0;
+    for (int k = outer[j]; k < outer[j + 1]; ++k) sum += values[k] * xv[inner[k]];
+    yv[j] = sum;
+  }
+}
+
+class NearContactCgSolver final : public MobilitySolver {
+ public:
+  NearContactCgSolver(double tolerance, int max_iterations, double coupling_gap)
+      : tolerance_(tolerance), max_iterations_(max_iterations), preconditioner_(coupling_gap) {}
+  std::string name() const override { return "cg"; }
+  void forget_history() override {
+    preconditioner_.reset();
+    refactor_next_ = true;
+  }
+
+  SolveStats solve(const ResistanceMatrix& a, const Eigen::VectorXd& b,
+                   Eigen::VectorXd& x) override {
+    const SparseMatrix& m = a.matrix();
+    // Refactor P only when it no longer fits A's pattern or when the iteration count has grown
+    // past twice (+4) its value right after the last refactorisation: between steps A changes
+    // little, and a factor of P from a few steps back still preconditions it well.
+    const bool refactor = refactor_next_ || preconditioner_.pattern_is_stale(a);
+    if (refactor) preconditioner_.update(a);
+    if (x.size() != b.size()) x = Eigen::VectorXd::Zero(b.size());
+    const double b_norm = b.norm();
+    if (b_norm == 0.0) {
+      x.setZero();
+      return {};
+    }
+    residual_.resize(b.size());
+    product_.resize(b.size());
+    symmetric_product(m, x, product_);
+    residual_ = b - product_;
+    const double threshold = tolerance_ * b_norm;
+    double r_norm = residual_.norm();
+    int iteration = 0;
+    if (r_norm > threshold) {
+      preconditioner_.apply(residual_, z_);
+      direction_ = z_;
+      double rz = residual_.dot(z_);
+      while (iteration < max_iterations_) {
+        symmetric_product(m, direction_, product_);
+        const double alpha = rz / direction_.dot(product_);
+        x.noalias() += alpha * direction_;
+        residual_.noalias() -= alpha * product_;
+        ++iteration;
+        r_norm = residual_.norm();
+        if (r_norm <= threshold) break;
+        preconditioner_.apply(residual_, z_);
+        const double rz_next = residual_.dot(z_);
+        direction_ = z_ + (rz_next / rz) * direction_;
+        rz = rz_next;
+      }
+    }
+    const double relative = r_norm / b_norm;
+    if (!(r_norm <= threshold)) {
+      refactor_next_ = true;
+      throw SolveError("CG did not converge: relative residual " + std::to_string(relative) +
+                       " after " + std::to_string(iteration) +
+                       " iterations (solver.tolerance / solver.max_iterations)");
+    }
+    if (refactor) iterations_after_refactor_ = iteration;
+    refactor_next_ = iteration > 2 * iterations_after_refactor_ + 4;
+    return {iteration, relative, refactor ? 1 : 0};
+  }
+
+ private:
+  double tolerance_;
+  int max_iterations_;
+  bool refactor_next_ = true;
+  int iterations_after_refactor_ = 0;
+  NearContactPreconditioner preconditioner_;
+  Eigen::VectorXd residual_, z_, direction_, product_;
+};
+
 }  // namespace
+
+std::unique_ptr<MobilitySolver> make_near_contact_cg_solver(double tolerance, int max_iterations,
+                                                            double coupling_gap) {
+  return std::make_unique<NearContactCgSolver>(tolerance, max_iterations, coupling_gap);
+}
 
 std::unique_ptr<MobilitySolver> make_cg_solver(double tolerance, int max_iterations) {
   return std::make_unique<CgSolver>(tolerance, max_iterations);

@@ -8,7 +8,11 @@ std::unique_ptr<MobilitySolver> make_mobility_solver(const SolverOptions& option
   switch (options.kind) {
     case SolverKind::cholmod: return make_cholmod_solver();
     case SolverKind::klu: return make_klu_solver();
-    case SolverKind::cg: return make_cg_solver(options.cg_tolerance, options.cg_max_iterations);
+    case SolverKind::cg:
+      if (options.cg_preconditioner == CgPreconditioner::near_contact)
+        return make_near_contact_cg_solver(options.cg_tolerance, options.cg_max_iterations,
+                                           options.coupling_gap);
+      return make_cg_solver(options.cg_tolerance, options.cg_max_iterations);
   }
   throw std::invalid_argument("unknown solver kind");
 }

@@ -1,12 +1,14 @@
 #include "lubdyn/mobility/resistance_matrix.hpp"
 
 #include <algorithm>
+#include <limits>
 
 namespace lubdyn::mobility {
 
 void ResistanceMatrix::set_pattern(int particles, std::span<const geometry::NeighbourPair> pairs) {
   particles_ = particles;
   pairs_.assign(pairs.begin(), pairs.end());
+  pair_gap_.assign(pairs_.size(), std::numeric_limits<double>::infinity());
 
   // Block rows present in each block column, sorted.
   std::vector<std::vector<int>> rows_of_column(particles);
@@ -54,6 +56,7 @@ void ResistanceMatrix::set_pattern(int particles, std::span<const geometry::Neig
 
 void ResistanceMatrix::reset_to_drag() {
   std::fill_n(matrix_.valuePtr(), matrix_.nonZeros(), 0.0);
+  std::fill(pair_gap_.begin(), pair_gap_.end(), std::numeric_limits<double>::infinity());
   const int* outer = matrix_.outerIndexPtr();
   double* values = matrix_.valuePtr();
   for (int p = 0; p < particles_; ++p)
@@ -70,9 +73,27 @@ void ResistanceMatrix::add_block(int column_block, int block_offset, const Mat6&
   }
 }
 
+Mat6 ResistanceMatrix::block_at(int column_block, int block_offset) const {
+  const int* outer = matrix_.outerIndexPtr();
+  const double* values = matrix_.valuePtr();
+  Mat6 block;
+  for (int c = 0; c < 6; ++c) {
+    const double* column = values + outer[6 * column_block + c] + block_offset;
+    for (int r = 0; r < 6; ++r) block(r, c) = column[r];
+  }
+  return block;
+}
+
+Mat6 ResistanceMatrix::diagonal_block(int p) const { return block_at(p, diagonal_offset_[p]); }
+
+Mat6 ResistanceMatrix::lower_pair_block(std::size_t k) const {
+  return block_at(pairs_[k].i, pair_offset_ji_[k]);
+}
+
 void ResistanceMatrix::add_pair(std::size_t k, const Mat6& aa, const Mat6& ab, const Mat6& ba,
-                                const Mat6& bb) {
+                                const Mat6& bb, double gap) {
   const auto& pr = pairs_[k];
+  pair_gap_[k] = gap;
   add_block(pr.i, diagonal_offset_[pr.i], aa);
   add_block(pr.j, pair_offset_ij_[k], ab);
   add_block(pr.i, pair_offset_ji_[k], ba);

@@ -41,7 +41,7 @@ void SuspensionModel::ensure_neighbour_list(double strain, const double* x) {
   resistance_.set_pattern(particles_, neighbours_.pairs());
 }
 
-void SuspensionModel::evaluate(double strain, const double* x, double* dxdt) {
+void SuspensionModel::assemble(double strain, const double* x) {
   for (std::size_t k = 0; k < state_size(); ++k)
     if (!std::isfinite(x[k]))
       throw NumericalFault("non-finite position of particle " + std::to_string(k / 3) +
@@ -71,7 +71,7 @@ void SuspensionModel::evaluate(double strain, const double* x, double* dxdt) {
       if (gap_guard_.floored(g.gap)) ++counters_.gap_floor_uses;
       const double h = gap_guard_.effective_gap(g.gap);
       const physics::LubricationBlocks blocks = physics::lubrication_resistance(g.normal, h);
-      resistance_.add_pair(k, blocks.aa, blocks.ab, blocks.ba, blocks.bb);
+      resistance_.add_pair(k, blocks.aa, blocks.ab, blocks.ba, blocks.bb, h);
       const auto strain_forces = physics::lubrication_strain_forces(g.normal, h, rate_of_strain);
       rhs_.segment<6>(6 * i) += strain_forces.head<6>();
       rhs_.segment<6>(6 * j) += strain_forces.tail<6>();
@@ -94,6 +94,9 @@ void SuspensionModel::evaluate(double strain, const double* x, double* dxdt) {
     }
   }
 
+}
+
+void SuspensionModel::solve_mobility(double strain) {
   mobility::SolveStats stats;
   try {
     stats = solver_->solve(resistance_, rhs_, solution_);
@@ -106,13 +109,18 @@ void SuspensionModel::evaluate(double strain, const double* x, double* dxdt) {
   }
   ++counters_.mobility_solves;
   counters_.cg_iterations += stats.iterations;
+  counters_.preconditioner_factorizations += stats.preconditioner_factorizations;
   if (!solution_.allFinite()) {
     std::vector<int> bad;
     for (int p = 0; p < particles_; ++p)
       if (!solution_.segment<6>(6 * p).allFinite()) bad.push_back(p);
     throw NumericalFault("mobility solve returned a non-finite velocity at strain " + std::to_string(strain), bad);
   }
+}
 
+void SuspensionModel::evaluate(double strain, const double* x, double* dxdt) {
+  assemble(strain, x);
+  solve_mobility(strain);
   for (int p = 0; p < particles_; ++p) {
     const Vec3 u = geometry::imposed_velocity(position_of(x, p)) + solution_.segment<3>(6 * p);
     dxdt[3 * p] = u.x();

@@ -326,6 +326,10 @@ class RunDriver {
 
   void write_frame() {
     model_->velocities(progress_.strain, state_->data(), frame_velocities_->data());
+    // A run that ends here and is extended with --resume continues from a checkpoint written
+    // after this solve, with a fresh solver: forget the solver's history here too, so that
+    // the uninterrupted run takes the same next step.
+    model_->forget_solver_history();
     std::vector<double> angular(3 * static_cast<std::size_t>(particles_));
     double uy_sum = 0, uy_square = 0, w_sum = 0, w_square = 0;
     for (int p = 0; p < particles_; ++p) {
@@ -400,6 +404,8 @@ class RunDriver {
     c.model = model_->snapshot();
     c.integrator = integrator_->snapshot();
     io::write_checkpoint(path(name), c);
+    // What the checkpoint does not hold must not steer the next solves either.
+    model_->forget_solver_history();
   }
 
   nlohmann::json finish(double wall) {
@@ -428,6 +434,7 @@ class RunDriver {
         {"contacts_per_particle_mean", config_.run.strain > 0 ? progress_.contacts_integral / config_.run.strain : 0.0},
         {"mobility_solves", counters.mobility_solves},
         {"cg_iterations", counters.cg_iterations},
+        {"preconditioner_factorizations", counters.preconditioner_factorizations},
         {"gap_floor_uses", counters.gap_floor_uses},
         {"contact_onsets", counters.contact_onsets},
         {"contact_losses", counters.contact_losses},

@@ -12,12 +12,17 @@
 namespace lubdyn::mobility {
 
 enum class SolverKind { cholmod, klu, cg };
+/// CG preconditioners: the inverse 6×6 diagonal blocks, or the Cholesky factor of the block
+/// diagonal plus the blocks of the nearly touching pairs (near_contact_preconditioner.hpp).
+enum class CgPreconditioner { block_jacobi, near_contact };
 
 struct SolverOptions {
   SolverKind kind = SolverKind::cholmod;
   double cg_tolerance = 1e-10;   // relative residual |r|/|b| (cg only)
   int cg_max_iterations = 20000;  // cg only
   bool fallback_to_direct = false;  // cg only: redo a failed solve with CHOLMOD
+  CgPreconditioner cg_preconditioner = CgPreconditioner::block_jacobi;  // cg only
+  double coupling_gap = 0.02;  // near_contact only: pairs with h below it are coupled in P
 };
 
 /// A solve that could not be completed (matrix not positive definite, CG not converged, ...).
@@ -29,6 +34,7 @@ class SolveError : public std::runtime_error {
 struct SolveStats {
   int iterations = 0;        // CG iterations (0 for direct solvers)
   double residual = 0.0;     // relative residual reported by the back-end (CG)
+  int preconditioner_factorizations = 0;  // near-contact CG: 1 when P was refactored
 };
 
 class MobilitySolver {
@@ -39,6 +45,10 @@ class MobilitySolver {
   virtual SolveStats solve(const ResistanceMatrix& a, const Eigen::VectorXd& b,
                            Eigen::VectorXd& x) = 0;
   virtual std::string name() const = 0;
+  /// Drop what a back-end carries from solve to solve besides x (the near-contact CG's reused
+  /// factor), so that the next solve depends on A, b and x alone. Called at every checkpoint:
+  /// a run resumed from it then repeats the uninterrupted run bit for bit.
+  virtual void forget_history() {}
 };
 
 std::unique_ptr<MobilitySolver> make_mobility_solver(const SolverOptions& options);

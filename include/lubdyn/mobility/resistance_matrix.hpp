@@ -32,9 +32,18 @@ class ResistanceMatrix {
   void reset_to_drag();
 
   /// Add the four blocks of pair `pair_index` (index into the pairs given to set_pattern):
-  /// aa → (i,i), ab → (i,j), ba → (j,i), bb → (j,j).
+  /// aa → (i,i), ab → (i,j), ba → (j,i), bb → (j,j). `gap` is the surface gap h the blocks
+  /// were evaluated at; preconditioners use it to find the strongly coupled pairs.
   void add_pair(std::size_t pair_index, const Mat6& aa, const Mat6& ab, const Mat6& ba,
-                const Mat6& bb);
+                const Mat6& bb, double gap);
+
+  /// Pairs of the pattern, in the order given to set_pattern.
+  std::span<const geometry::NeighbourPair> pairs() const { return pairs_; }
+  /// Gap given to add_pair since the last reset_to_drag (+∞ for a pair outside h_c).
+  double pair_gap(std::size_t pair_index) const { return pair_gap_[pair_index]; }
+  /// Diagonal block (p, p) and the lower off-diagonal block (j, i) of pair k = (i < j).
+  Mat6 diagonal_block(int particle) const;
+  Mat6 lower_pair_block(std::size_t pair_index) const;
 
   const SparseMatrix& matrix() const { return matrix_; }
   int particles() const { return particles_; }
@@ -45,6 +54,7 @@ class ResistanceMatrix {
   // Offset of block (row block I, column block J) in column 6J of the value array:
   // value index of entry (6I + r, 6J + c) is column_start(6J + c) + block_offset + r.
   void add_block(int column_block, int block_offset, const Mat6& block);
+  Mat6 block_at(int column_block, int block_offset) const;
 
   SparseMatrix matrix_;
   int particles_ = 0;
@@ -52,6 +62,7 @@ class ResistanceMatrix {
   std::vector<int> pair_offset_ij_;      // block (i, j) in column block j
   std::vector<int> pair_offset_ji_;      // block (j, i) in column block i
   std::vector<geometry::NeighbourPair> pairs_;
+  std::vector<double> pair_gap_;
   std::int64_t pattern_version_ = 0;
 };
 

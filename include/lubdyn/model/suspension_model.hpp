@@ -57,6 +57,7 @@ struct ModelCounters {
   std::int64_t contact_losses = 0;
   std::int64_t cutoff_crossings = 0;  // located by events (CVODE)
   std::int64_t solver_fallbacks = 0;  // CG solves redone by CHOLMOD (solver.fallback)
+  std::int64_t preconditioner_factorizations = 0;  // near-contact CG
 };
 
 /// Everything of the model's state that is not in the integrator state (checkpoints).
@@ -106,6 +107,9 @@ class SuspensionModel final : public integrators::DynamicsModel {
   /// Register every pair in contact at (strain, x) with a zero spring (start of a run).
   void initialize_contacts(double strain, const double* x);
   ModelSnapshot snapshot() const;
+  /// Make the next solve independent of earlier ones (MobilitySolver::forget_history); the
+  /// run driver calls it with every checkpoint it writes.
+  void forget_solver_history() { solver_->forget_history(); }
   /// Restore a snapshot taken from a model with the same box, N and parameters. The next
   /// evaluation then reproduces the original run bit for bit (direct solvers and CG).
   void restore(const ModelSnapshot& snapshot);
@@ -117,6 +121,14 @@ class SuspensionModel final : public integrators::DynamicsModel {
   const geometry::ShearBox& box() const { return box_; }
   const ModelParameters& parameters() const { return parameters_; }
   const geometry::NeighbourList& neighbour_list() const { return neighbours_; }
+
+  /// The steps of one velocity evaluation, exposed for the benchmarks (bench/): build the
+  /// resistance matrix and the force/strain right-hand side at (strain, x) — neighbour list
+  /// included — then solve it (velocities() does both and converts to full velocities).
+  void assemble(double strain, const double* x);
+  void solve_mobility(double strain);
+  const mobility::ResistanceMatrix& resistance() const { return resistance_; }
+  const Eigen::VectorXd& right_hand_side() const { return rhs_; }
 
   /// Disturbance velocities (Ũ, Ω̃) per particle from the most recent solve (6N).
   const Eigen::VectorXd& disturbance() const { return solution_; }
