@@ -7,14 +7,15 @@
 #   bash bench/solver_cost.sh [lubdyn]
 set -euo pipefail
 lubdyn="${1:-build/src/lubdyn}"
-printf "%-8s %8s %8s %10s %14s %14s %12s\n" solver steps solves wall_s ms_per_solve s_per_strain peak_RSS_MB
-for s in cholmod cg klu; do
+mkdir -p out
+printf "%-16s %8s %8s %10s %14s %14s %12s\n" solver steps solves wall_s ms_per_solve s_per_strain peak_RSS_MB
+for s in cholmod cg cg_near_contact klu; do
   /usr/bin/time -v "$lubdyn" run "bench/configs/solver_$s.json" --force --quiet --threads 1 2> "out/bench-$s.time"
   rss=$(awk -F: '/Maximum resident/ {print $2/1024}' "out/bench-$s.time")
   /usr/bin/python3 - "$s" "$rss" <<'PY'
 import json, sys
 s = json.load(open(f"out/bench-{sys.argv[1]}/summary.json"))
 ms = 1e3 * s["wall_seconds"] / s["mobility_solves"]
-print(f"{sys.argv[1]:<8} {s['steps']:8d} {s['mobility_solves']:8d} {s['wall_seconds']:10.2f} {ms:14.2f} {s['seconds_per_strain']:14.1f} {float(sys.argv[2]):12.1f}")
+print(f"{sys.argv[1]:<16} {s['steps']:8d} {s['mobility_solves']:8d} {s['wall_seconds']:10.2f} {ms:14.2f} {s['seconds_per_strain']:14.1f} {float(sys.argv[2]):12.1f}")
 PY
 done

@@ -13,7 +13,7 @@ packages=(
   nlohmann-json3-dev         # config parsing
   libcli11-dev               # command line
   libgtest-dev googletest    # unit tests
-  libbenchmark-dev           # Google Benchmark (for the benchmark suite to come)
+  libbenchmark-dev           # bench/lubdyn_benchmarks (Google Benchmark)
   clang libclang-rt-14-dev   # the sanitizer build and the libFuzzer target (scripts/test.sh)
   python3-numpy python3-matplotlib python3-h5py   # post-processing scripts only
   python3-mdanalysis         # test: trajectories open in MDAnalysis' H5MD reader
