@@ -4,7 +4,8 @@
 // both must be capped or they oversubscribe (NOTES.md).
 namespace lubdyn::mobility {
 
-/// Cap OpenBLAS and OpenMP at `threads` (≥ 1) for the rest of the process.
+/// OpenMP at `threads` (≥ 1: the CG products, CHOLMOD's OpenMP loops) and OpenBLAS at one
+/// thread, for the rest of the process.
 void set_solver_threads(int threads);
 
 }  // namespace lubdyn::mobility
