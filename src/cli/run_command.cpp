@@ -4,6 +4,7 @@
 #include "lubdyn/io/output_files.hpp"
 #include "lubdyn/io/run_config.hpp"
 #include "lubdyn/mobility/threading.hpp"
+#include "lubdyn/simulation/initial_state.hpp"
 #include "lubdyn/simulation/run_driver.hpp"
 
 namespace lubdyn::cli {
@@ -12,8 +13,13 @@ int run_command(const RunArguments& args) {
   // Validate everything before touching the output directory.
   io::RunConfig config = io::load_run_config(args.config);
   if (args.check) {
-    std::printf("%s: config OK (N = %d, phi = %.4f)\n", args.config.c_str(), config.particles.count,
-                config.particles.volume_fraction);
+    int count = config.particles.count;
+    double fraction = config.particles.volume_fraction;
+    if (!config.particles.initial_state.empty()) {  // N and φ follow from the file: read it too
+      count = static_cast<int>(simulation::read_positions_csv(config.particles.initial_state).size() / 3);
+      fraction = io::volume_fraction_for(count, config.particles.box_length);
+    }
+    std::printf("%s: config OK (N = %d, phi = %.4f)\n", args.config.c_str(), count, fraction);
     return 0;
   }
   const std::string dir = args.out.empty() ? config.output.dir : args.out;
