@@ -106,7 +106,7 @@ TEST_F(Restart, SigkillThenResumeIsBitwiseIdentical) {
 }
 
 // The near-contact CG reuses its preconditioner factor across steps; that factor is not in the
-// checkpoint, so every checkpoint makes the solver forget it. A run stopped at a checkpoint
+// checkpoint, so every checkpoint and every frame make the solver forget it. A run stopped at a checkpoint
 // (here: it ends at strain 0.3, where the uninterrupted run writes a periodic checkpoint) and
 // extended with --resume must then give the uninterrupted run's frames bit for bit.
 TEST_F(Restart, NearContactCgRunExtendedByResumeIsBitwiseIdentical) {

@@ -24,8 +24,8 @@ cholmod_dense dense_view(const Eigen::VectorXd& v) {
 
 NearContactPreconditioner::NearContactPreconditioner(double coupling_gap) : coupling_gap_(coupling_gap) {
   cholmod_start(&common_);
-  // The coupled-pair graph is very sparse: AMD alone orders it well and in microseconds,
-  // where METIS (CHOLMOD's other default try) costs more than the factorisation.
+  // AMD only: METIS, CHOLMOD's other default try, gave no smaller factor here (66 against 68 ms
+  // per solve at N = 4000, PERFORMANCE.md) and costs more to run at each re-analysis.
   common_.nmethods = 1;
   common_.method[0].ordering = CHOLMOD_AMD;
   common_.final_ll = 1;

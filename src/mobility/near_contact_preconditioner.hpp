@@ -7,10 +7,12 @@
 // spread of eigenvalues set by the weak (h ≳ coupling_gap, log(1/h)-sized) couplings alone.
 // P is SPD: each pair's 12×12 block is positive semi-definite, and so is its block diagonal.
 //
-// The coupled pairs form a sparse graph (a few per particle), so P's factor is cheap; its
-// symbolic analysis (AMD) is redone only when a pair outside P's pattern closes below
-// coupling_gap or the neighbour pattern of A changes. The pattern keeps pairs up to
-// 2 × coupling_gap (hysteresis); their blocks enter with their current values.
+// The coupled pairs form a sparse graph (a few per particle), but at φ = 0.45 it percolates
+// and its factor fills in like a 3D mesh: cheap at N ≈ 1000, dominant by N = 4000
+// (PERFORMANCE.md). Its symbolic analysis (AMD) is redone only when a pair outside P's pattern
+// closes below coupling_gap or the neighbour pattern of A changes; the pattern keeps pairs up
+// to 2 × coupling_gap (hysteresis), their blocks entering with their current values. The CG
+// solver refactors P only every few tens of steps (cg_solver.cpp).
 #include <cholmod.h>
 
 #include <cstdint>

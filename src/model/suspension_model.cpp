@@ -93,7 +93,6 @@ void SuspensionModel::assemble(double strain, const double* x) {
       }
     }
   }
-
 }
 
 void SuspensionModel::solve_mobility(double strain) {

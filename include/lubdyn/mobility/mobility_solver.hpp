@@ -46,8 +46,9 @@ class MobilitySolver {
                            Eigen::VectorXd& x) = 0;
   virtual std::string name() const = 0;
   /// Drop what a back-end carries from solve to solve besides x (the near-contact CG's reused
-  /// factor), so that the next solve depends on A, b and x alone. Called at every checkpoint:
-  /// a run resumed from it then repeats the uninterrupted run bit for bit.
+  /// factor), so that the next solve depends on A, b and x alone. The run driver calls it at
+  /// every checkpoint and after every frame's solve, the points a resumed run restarts from,
+  /// so that it repeats the uninterrupted run bit for bit.
   virtual void forget_history() {}
 };
 

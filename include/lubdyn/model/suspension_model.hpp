@@ -107,8 +107,8 @@ class SuspensionModel final : public integrators::DynamicsModel {
   /// Register every pair in contact at (strain, x) with a zero spring (start of a run).
   void initialize_contacts(double strain, const double* x);
   ModelSnapshot snapshot() const;
-  /// Make the next solve independent of earlier ones (MobilitySolver::forget_history); the
-  /// run driver calls it with every checkpoint it writes.
+  /// Make the next solve independent of earlier ones (MobilitySolver::forget_history).
+  /// Called by the run driver at every checkpoint and frame.
   void forget_solver_history() { solver_->forget_history(); }
   /// Restore a snapshot taken from a model with the same box, N and parameters. The next
   /// evaluation then reproduces the original run bit for bit (direct solvers and CG).
