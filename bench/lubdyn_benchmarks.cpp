@@ -1,7 +1,7 @@
 // Google Benchmark suite: the pieces of one time step on the saved steady configuration of
 // the paper's densest system (N = 859, φ = 0.45, ε = 2e-3, μ = 0.5, strain 3; made by
 // bench/configs/make_state_N859.json), so figures compare across commits.
-//   build/bench/lubdyn_benchmarks                       # everything (~1 min)
+//   build/bench/lubdyn_benchmarks                       # everything (a few minutes)
 //   build/bench/lubdyn_benchmarks --benchmark_filter=Solve
 // One thread: run with OMP_THREAD_LIMIT=1 OPENBLAS_NUM_THREADS=1 for one-core figures.
 #include <benchmark/benchmark.h>
