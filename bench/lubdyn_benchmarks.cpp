@@ -1,4 +1,4 @@
-// Google Benchmark suite: the pieces of one time step on the saved steady configuration of
+// Google Benchmark suite: the pieces of one time step on the saved sheared configuration of
 // the paper's densest system (N = 859, φ = 0.45, ε = 2e-3, μ = 0.5, strain 3; made by
 // bench/configs/make_state_N859.json), so figures compare across commits.
 //   build/bench/lubdyn_benchmarks                       # everything (a few minutes)
