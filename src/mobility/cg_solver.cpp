@@ -15,6 +15,12 @@
 namespace lubdyn::mobility {
 namespace {
 
+SolveError not_converged(double relative_residual, long iterations) {
+  return SolveError("CG did not converge: relative residual " + std::to_string(relative_residual) +
+                    " after " + std::to_string(iterations) +
+                    " iterations (solver.tolerance / solver.max_iterations)");
+}
+
 /// Inverse of each particle's 6×6 diagonal block, in Eigen's preconditioner interface.
 class BlockJacobiPreconditioner {
  public:
@@ -76,9 +82,7 @@ class CgSolver final : public MobilitySolver {
     Eigen::VectorXd guess = x;
     x = cg_.solveWithGuess(b, guess);
     if (cg_.info() != Eigen::Success)
-      throw SolveError("CG did not converge: relative residual " + std::to_string(cg_.error()) +
-                       " after " + std::to_string(cg_.iterations()) +
-                       " iterations (solver.tolerance / solver.max_iterations)");
+      throw not_converged(cg_.error(), static_cast<long>(cg_.iterations()));
     return {static_cast<int>(cg_.iterations()), cg_.error()};
   }
 
@@ -156,9 +160,7 @@ class NearContactCgSolver final : public MobilitySolver {
     const double relative = r_norm / b_norm;
     if (!(r_norm <= threshold)) {
       refactor_next_ = true;
-      throw SolveError("CG did not converge: relative residual " + std::to_string(relative) +
-                       " after " + std::to_string(iteration) +
-                       " iterations (solver.tolerance / solver.max_iterations)");
+      throw not_converged(relative, iteration);
     }
     if (refactor) iterations_after_refactor_ = iteration;
     refactor_next_ = iteration > 2 * iterations_after_refactor_ + 4;

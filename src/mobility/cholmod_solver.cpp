@@ -2,6 +2,7 @@
 // cholmod_solve2 with workspace reused between solves (NOTES.md).
 #include <cholmod.h>
 
+#include "cholmod_solve_workspace.hpp"
 #include "mobility_backends.hpp"
 
 namespace lubdyn::mobility {
@@ -16,9 +17,7 @@ class CholmodSolver final : public MobilitySolver {
   }
   ~CholmodSolver() override {
     if (factor_) cholmod_free_factor(&factor_, &common_);
-    if (solution_) cholmod_free_dense(&solution_, &common_);
-    if (work_y_) cholmod_free_dense(&work_y_, &common_);
-    if (work_e_) cholmod_free_dense(&work_e_, &common_);
+    workspace_.release(&common_);
     cholmod_finish(&common_);
   }
   CholmodSolver(const CholmodSolver&) = delete;
@@ -38,18 +37,7 @@ class CholmodSolver final : public MobilitySolver {
     if (!cholmod_factorize(&view, factor_, &common_) || common_.status == CHOLMOD_NOT_POSDEF)
       throw SolveError("CHOLMOD: resistance matrix is not positive definite (column " +
                        std::to_string(factor_->minor) + ")");
-    cholmod_dense rhs{};
-    rhs.nrow = static_cast<size_t>(b.size());
-    rhs.ncol = 1;
-    rhs.nzmax = rhs.nrow;
-    rhs.d = rhs.nrow;
-    rhs.x = const_cast<double*>(b.data());
-    rhs.xtype = CHOLMOD_REAL;
-    rhs.dtype = CHOLMOD_DOUBLE;
-    if (!cholmod_solve2(CHOLMOD_A, factor_, &rhs, nullptr, &solution_, nullptr, &work_y_, &work_e_,
-                        &common_))
-      throw SolveError("cholmod_solve2 failed (status " + std::to_string(common_.status) + ")");
-    x = Eigen::Map<const Eigen::VectorXd>(static_cast<const double*>(solution_->x), b.size());
+    workspace_.solve(factor_, b, x, &common_, "");
     return {};
   }
 
@@ -74,9 +62,7 @@ class CholmodSolver final : public MobilitySolver {
 
   cholmod_common common_{};
   cholmod_factor* factor_ = nullptr;
-  cholmod_dense* solution_ = nullptr;
-  cholmod_dense* work_y_ = nullptr;
-  cholmod_dense* work_e_ = nullptr;
+  CholmodSolveWorkspace workspace_;
   std::int64_t analysed_version_ = -1;
 };
 

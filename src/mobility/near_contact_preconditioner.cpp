@@ -6,21 +6,6 @@
 #include "lubdyn/mobility/mobility_solver.hpp"
 
 namespace lubdyn::mobility {
-namespace {
-
-cholmod_dense dense_view(const Eigen::VectorXd& v) {
-  cholmod_dense d{};
-  d.nrow = static_cast<size_t>(v.size());
-  d.ncol = 1;
-  d.nzmax = d.nrow;
-  d.d = d.nrow;
-  d.x = const_cast<double*>(v.data());
-  d.xtype = CHOLMOD_REAL;
-  d.dtype = CHOLMOD_DOUBLE;
-  return d;
-}
-
-}  // namespace
 
 NearContactPreconditioner::NearContactPreconditioner(double coupling_gap) : coupling_gap_(coupling_gap) {
   cholmod_start(&common_);
@@ -33,9 +18,7 @@ NearContactPreconditioner::NearContactPreconditioner(double coupling_gap) : coup
 
 NearContactPreconditioner::~NearContactPreconditioner() {
   release();
-  if (solution_) cholmod_free_dense(&solution_, &common_);
-  if (work_y_) cholmod_free_dense(&work_y_, &common_);
-  if (work_e_) cholmod_free_dense(&work_e_, &common_);
+  workspace_.release(&common_);
   cholmod_finish(&common_);
 }
 
@@ -93,7 +76,6 @@ void NearContactPreconditioner::build_pattern(const ResistanceMatrix& a) {
   if (!factor_) throw SolveError("near-contact preconditioner: cholmod_analyze failed (status " +
                                  std::to_string(common_.status) + ")");
   pattern_version_ = a.pattern_version();
-  ++analyses_;
 }
 
 void NearContactPreconditioner::fill_values(const ResistanceMatrix& a) {
@@ -117,7 +99,6 @@ void NearContactPreconditioner::fill_values(const ResistanceMatrix& a) {
 
 void NearContactPreconditioner::update(const ResistanceMatrix& a) {
   if (pattern_is_stale(a)) build_pattern(a);
-  ++factorizations_;
   fill_values(a);
   if (!cholmod_factorize(p_, factor_, &common_) || common_.status == CHOLMOD_NOT_POSDEF)
     throw SolveError("near-contact preconditioner is not positive definite (column " +
@@ -125,11 +106,7 @@ void NearContactPreconditioner::update(const ResistanceMatrix& a) {
 }
 
 void NearContactPreconditioner::apply(const Eigen::VectorXd& r, Eigen::VectorXd& z) {
-  cholmod_dense rhs = dense_view(r);
-  if (!cholmod_solve2(CHOLMOD_A, factor_, &rhs, nullptr, &solution_, nullptr, &work_y_, &work_e_, &common_))
-    throw SolveError("near-contact preconditioner: cholmod_solve2 failed (status " +
-                     std::to_string(common_.status) + ")");
-  z = Eigen::Map<const Eigen::VectorXd>(static_cast<const double*>(solution_->x), r.size());
+  workspace_.solve(factor_, r, z, &common_, "near-contact preconditioner: ");
 }
 
 }  // namespace lubdyn::mobility

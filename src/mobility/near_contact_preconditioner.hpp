@@ -20,6 +20,7 @@
 
 #include <Eigen/Core>
 
+#include "cholmod_solve_workspace.hpp"
 #include "lubdyn/mobility/resistance_matrix.hpp"
 
 namespace lubdyn::mobility {
@@ -42,10 +43,6 @@ class NearContactPreconditioner {
   /// z = P⁻¹ r.
   void apply(const Eigen::VectorXd& r, Eigen::VectorXd& z);
 
-  std::int64_t analyses() const { return analyses_; }
-  std::int64_t factorizations() const { return factorizations_; }
-  std::size_t coupled_pairs() const { return coupled_.size(); }
-
  private:
   void build_pattern(const ResistanceMatrix& a);
   void fill_values(const ResistanceMatrix& a);
@@ -55,15 +52,11 @@ class NearContactPreconditioner {
   cholmod_common common_{};
   cholmod_sparse* p_ = nullptr;        // lower triangle of P (stype = −1)
   cholmod_factor* factor_ = nullptr;
-  cholmod_dense* solution_ = nullptr;
-  cholmod_dense* work_y_ = nullptr;
-  cholmod_dense* work_e_ = nullptr;
+  CholmodSolveWorkspace workspace_;
   std::vector<std::size_t> coupled_;   // pair indices of A in P's pattern
   std::vector<char> in_pattern_;       // per pair of A
   std::vector<int> pair_slot_;         // per coupled pair: its rank among column block i's coupled pairs
   std::int64_t pattern_version_ = -1;
-  std::int64_t analyses_ = 0;
-  std::int64_t factorizations_ = 0;
 };
 
 }  // namespace lubdyn::mobility

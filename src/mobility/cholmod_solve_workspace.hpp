@@ -1,0 +1,48 @@
+#pragma once
+// cholmod_solve2 on an Eigen vector, with the solution and workspace buffers kept between
+// calls (NOTES.md: reallocating them per solve costs measurably). Shared by the CHOLMOD
+// back-end and the near-contact preconditioner (private to src/mobility).
+#include <cholmod.h>
+
+#include <string>
+
+#include <Eigen/Core>
+
+#include "lubdyn/mobility/mobility_solver.hpp"
+
+namespace lubdyn::mobility {
+
+class CholmodSolveWorkspace {
+ public:
+  /// x = A⁻¹ b with `factor`; throws SolveError (message starting with `error_prefix`) if
+  /// CHOLMOD fails.
+  void solve(cholmod_factor* factor, const Eigen::VectorXd& b, Eigen::VectorXd& x,
+             cholmod_common* common, const char* error_prefix) {
+    cholmod_dense rhs{};  // zero-copy view of b
+    rhs.nrow = static_cast<size_t>(b.size());
+    rhs.ncol = 1;
+    rhs.nzmax = rhs.nrow;
+    rhs.d = rhs.nrow;
+    rhs.x = const_cast<double*>(b.data());
+    rhs.xtype = CHOLMOD_REAL;
+    rhs.dtype = CHOLMOD_DOUBLE;
+    if (!cholmod_solve2(CHOLMOD_A, factor, &rhs, nullptr, &solution_, nullptr, &work_y_, &work_e_, common))
+      throw SolveError(std::string(error_prefix) + "cholmod_solve2 failed (status " +
+                       std::to_string(common->status) + ")");
+    x = Eigen::Map<const Eigen::VectorXd>(static_cast<const double*>(solution_->x), b.size());
+  }
+
+  /// Free the buffers; call before cholmod_finish on the same common.
+  void release(cholmod_common* common) {
+    if (solution_) cholmod_free_dense(&solution_, common);
+    if (work_y_) cholmod_free_dense(&work_y_, common);
+    if (work_e_) cholmod_free_dense(&work_e_, common);
+  }
+
+ private:
+  cholmod_dense* solution_ = nullptr;
+  cholmod_dense* work_y_ = nullptr;
+  cholmod_dense* work_e_ = nullptr;
+};
+
+}  // namespace lubdyn::mobility
