@@ -108,12 +108,9 @@ void BM_MobilitySolve(benchmark::State& state) {
 }
 BENCHMARK(BM_MobilitySolve)->DenseRange(0, 4)->Unit(benchmark::kMillisecond);
 
-// Full steps with the near-contact preconditioner: arguments coupling gap × 1e4 and
-// −log10 of the CG tolerance.
-void BM_FullStepNearContact(benchmark::State& state) {
-  auto options = solver_from_index(3);
-  options.coupling_gap = static_cast<double>(state.range(0)) * 1e-4;
-  options.cg_tolerance = std::pow(10.0, -static_cast<double>(state.range(1)));
+// Full steps as AB4 takes them, from the saved state: one evaluation at the step start,
+// advance, spring update. Reports CG iterations and preconditioner factorisations per step.
+void run_full_steps(benchmark::State& state, const mobility::SolverOptions& options) {
   model::SuspensionModel m(box(), particles(), parameters(options));
   std::vector<double> x = saved_state(), v(x.size());
   double strain = kStrain;
@@ -129,28 +126,23 @@ void BM_FullStepNearContact(benchmark::State& state) {
   state.counters["factorizations_per_step"] = benchmark::Counter(
       static_cast<double>(m.counters().preconditioner_factorizations), benchmark::Counter::kAvgIterations);
 }
+
+// Full steps with the near-contact preconditioner: arguments coupling gap × 1e4 and
+// −log10 of the CG tolerance.
+void BM_FullStepNearContact(benchmark::State& state) {
+  auto options = solver_from_index(3);
+  options.coupling_gap = static_cast<double>(state.range(0)) * 1e-4;
+  options.cg_tolerance = std::pow(10.0, -static_cast<double>(state.range(1)));
+  run_full_steps(state, options);
+}
 BENCHMARK(BM_FullStepNearContact)
     ->ArgsProduct({{10, 30, 100, 200, 500}, {6, 10}})
     ->Unit(benchmark::kMillisecond);
 
-// A full step as AB4 takes it: one evaluation at the step start, advance, spring update.
+// A full step per solver setting.
 void BM_FullStep(benchmark::State& state) {
-  const auto options = solver_from_index(static_cast<int>(state.range(0)));
-  model::SuspensionModel m(box(), particles(), parameters(options));
-  std::vector<double> x = saved_state(), v(x.size());
-  double strain = kStrain;
-  m.initialize_contacts(strain, x.data());
-  for (auto _ : state) {
-    m.begin_step(strain, x.data(), v.data());
-    for (std::size_t k = 0; k < x.size(); ++k) x[k] += kStep * v[k];
-    m.end_step(strain, strain + kStep, x.data());
-    strain += kStep;
-  }
+  run_full_steps(state, solver_from_index(static_cast<int>(state.range(0))));
   state.SetLabel(solver_label(static_cast<int>(state.range(0))));
-  state.counters["cg_iterations_per_step"] = benchmark::Counter(
-      static_cast<double>(m.counters().cg_iterations), benchmark::Counter::kAvgIterations);
-  state.counters["factorizations_per_step"] = benchmark::Counter(
-      static_cast<double>(m.counters().preconditioner_factorizations), benchmark::Counter::kAvgIterations);
 }
 BENCHMARK(BM_FullStep)->Arg(0)->Arg(2)->Arg(3)->Arg(4)->Arg(5)->Unit(benchmark::kMillisecond);
 
