@@ -176,6 +176,48 @@ TEST(Analysis, StandardErrorOverTwoRuns) {
   EXPECT_NEAR(j.at("D_yy_stderr").get<double>(), 0.5 * std::abs(d1 - d2), 1e-15);
 }
 
+// --skip: a walk with D = 0.5 for the first 50 strain and 0.05 after it. Skipping the first
+// 50 recovers 0.05 from the 500 later frames (N = 400, fit lags up to 12.5: relative standard
+// error ~5%, so 15% is a 3σ bound), while the whole trajectory mixes in the fast part.
+TEST(Analysis, SkipStrainLeavesOutTheTransient) {
+  SyntheticTrajectory t = random_walks(400, 1001, 0.1, 0.05, 0.05, 9);
+  // Rebuild the first 501 frames as a faster walk ending where the slow walk starts.
+  std::mt19937_64 rng(10);
+  std::normal_distribution<double> g(0.0, 1.0);
+  const int n = t.particles;
+  std::vector<double> x(t.positions.begin(), t.positions.begin() + 3 * n);
+  std::vector<double> slow(t.positions.begin(), t.positions.begin() + 3 * n * 501);
+  t.positions.erase(t.positions.begin(), t.positions.begin() + 3 * n * 500);  // keep slow frames 500…1000
+  std::vector<double> fast;
+  for (int f = 0; f < 500; ++f) {
+    fast.insert(fast.end(), x.begin(), x.end());
+    for (int i = 0; i < n; ++i) {
+      x[3 * i + 1] += std::sqrt(2 * 0.5 * 0.1) * g(rng);
+      x[3 * i + 2] += std::sqrt(2 * 0.5 * 0.1) * g(rng);
+    }
+  }
+  // Shift the slow part so that it continues from the end of the fast one.
+  for (std::size_t k = 0; k < t.positions.size(); ++k) t.positions[k] += x[k % (3 * n)] - slow[3 * n * 500 + k % (3 * n)];
+  t.positions.insert(t.positions.begin(), fast.begin(), fast.end());
+  ASSERT_EQ(t.positions.size(), static_cast<std::size_t>(3 * n * 1001));
+
+  const auto dir = testing::scratch_directory("analysis-skip");
+  testing::write_synthetic_h5md((dir / "t.h5").string(), t);
+  io::H5mdReader reader((dir / "t.h5").string());
+  analysis::AnalysisOptions skip;
+  skip.skip_strain = 50.0;
+  const auto r = analysis::analyze_trajectory(reader, skip);
+  EXPECT_EQ(r.skipped_frames, 500);
+  EXPECT_EQ(r.frames, 501);
+  EXPECT_NEAR(r.duration, 50.0, 1e-9);
+  EXPECT_NEAR(r.fit_y.diffusivity, 0.05, 0.15 * 0.05);
+  EXPECT_NEAR(r.fit_z.diffusivity, 0.05, 0.15 * 0.05);
+  EXPECT_GT(analysis::analyze_trajectory(reader, {}).fit_y.diffusivity, 0.1);  // without skipping
+  analysis::AnalysisOptions too_far;
+  too_far.skip_strain = 99.5;
+  EXPECT_THROW(analysis::analyze_trajectory(reader, too_far), io::TrajectoryError);
+}
+
 // The CLI on a file not written by lubdyn: analysis.json with D and nulls, nothing else needed.
 TEST(AnalysisCli, ForeignPositionsOnlyFile) {
   const auto dir = testing::scratch_directory("analysis-cli");

@@ -69,6 +69,7 @@ nlohmann::json combine_runs(const std::vector<RunAnalysis>& runs) {
     per_run.push_back({{"path", r.path},
                        {"N", r.particles},
                        {"frames", r.frames},
+                       {"skipped_frames", r.skipped_frames},
                        {"frame_spacing", r.frame_spacing},
                        {"duration", r.duration},
                        {"D_yy", r.fit_y.diffusivity},

@@ -3,6 +3,7 @@
 #include <cmath>
 #include <complex>
 #include <numbers>
+#include <span>
 #include <stdexcept>
 
 #include <nlohmann/json.hpp>
@@ -46,13 +47,22 @@ RunAnalysis analyze_trajectory(const io::H5mdReader& reader, const AnalysisOptio
   RunAnalysis r;
   r.path = reader.path();
   r.particles = reader.particles();
-  r.frames = reader.frames();
-  const auto& times = reader.times();
-  if (r.frames < 8) throw io::TrajectoryError(reader.path() + ": at least 8 frames are needed, found " + std::to_string(r.frames));
+  const auto& all_times = reader.times();
+  // Frames before times[0] + skip_strain are left out (a transient the run did not warm up through).
+  std::int64_t first = 0;
+  while (first < reader.frames() && all_times[static_cast<std::size_t>(first)] < all_times.front() + o.skip_strain - 1e-9)
+    ++first;
+  r.skipped_frames = first;
+  r.frames = reader.frames() - first;
+  if (r.frames < 8)
+    throw io::TrajectoryError(reader.path() + ": at least 8 frames are needed, found " + std::to_string(r.frames) +
+                              (first > 0 ? " after skipping " + std::to_string(first) : std::string()));
+  const std::span<const double> times(all_times.data() + first, static_cast<std::size_t>(r.frames));
   r.frame_spacing = (times.back() - times.front()) / static_cast<double>(r.frames - 1);
-  for (std::int64_t k = 1; k < r.frames; ++k)
+  for (std::size_t k = 1; k < times.size(); ++k)
     if (std::abs(times[k] - times[k - 1] - r.frame_spacing) > 1e-6 * r.frame_spacing)
-      throw io::TrajectoryError(reader.path() + ": frames are not equally spaced in time (frame " + std::to_string(k) + ")");
+      throw io::TrajectoryError(reader.path() + ": frames are not equally spaced in time (frame " +
+                                std::to_string(static_cast<std::int64_t>(k) + first) + ")");
   r.duration = times.back() - times.front();
   r.box_length = reader.box_length();
 
@@ -86,7 +96,7 @@ RunAnalysis analyze_trajectory(const io::H5mdReader& reader, const AnalysisOptio
   std::vector<double> x, v, w;
   const geometry::ShearBox box = r.box_length ? geometry::ShearBox::lees_edwards(*r.box_length)
                                               : geometry::ShearBox::unbounded();
-  for (std::int64_t k = 0; k < r.frames; ++k) {
+  for (std::int64_t k = first; k < reader.frames(); ++k) {
     reader.positions(k, x);
     for (int i = 0; i < n; ++i) {
       ys.values.push_back(x[3 * i + 1]);
@@ -201,9 +211,11 @@ RunAnalysis analyze_trajectory(const io::H5mdReader& reader, const AnalysisOptio
     r.pair_correlation = g;
   }
   if (const auto nc = reader.observable("contacts_per_particle")) {
+    // Sampled with the frames (one value per frame) unless a foreign file says otherwise.
+    const std::size_t from = nc->size() == static_cast<std::size_t>(reader.frames()) ? static_cast<std::size_t>(first) : 0;
     double sum = 0;
-    for (double value : *nc) sum += value;
-    r.contacts_per_particle = sum / static_cast<double>(nc->size());
+    for (std::size_t k = from; k < nc->size(); ++k) sum += (*nc)[k];
+    if (nc->size() > from) r.contacts_per_particle = sum / static_cast<double>(nc->size() - from);
   }
   if (velocities) {
     r.sigma2_uy = var_uy_sum / static_cast<double>(r.frames);

@@ -28,6 +28,7 @@ int analyze_command(const AnalyzeArguments& args) {
   io::prepare_output_directory(dir, args.force);
 
   analysis::AnalysisOptions options;
+  options.skip_strain = args.skip_strain;
   std::vector<analysis::RunAnalysis> runs;
   for (const auto& reader : readers) {
     if (!args.quiet) std::fprintf(stderr, "lubdyn: analysing %s (%lld frames, N = %d)\n", reader->path().c_str(),
@@ -35,6 +36,7 @@ int analyze_command(const AnalyzeArguments& args) {
     runs.push_back(analysis::analyze_trajectory(*reader, options));
   }
   nlohmann::json summary = analysis::combine_runs(runs);
+  summary["skip_strain"] = args.skip_strain;
   summary["analysis_seconds"] = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   const auto files = analysis::write_report(dir, runs, summary);
   if (!args.no_plots) {

@@ -29,6 +29,7 @@ struct AnalyzeArguments {
   bool force = false;
   bool quiet = false;
   bool no_plots = false;
+  double skip_strain = 0.0;
 };
 
 struct CampaignArguments {

@@ -45,6 +45,9 @@ int main(int argc, char** argv) {
   analyze->add_flag("--force", analyze_args.force, "Write into a non-empty output directory");
   analyze->add_flag("--quiet,-q", analyze_args.quiet, "No progress lines on stderr");
   analyze->add_flag("--no-plots", analyze_args.no_plots, "Write the tables only (no matplotlib)");
+  analyze->add_option("--skip", analyze_args.skip_strain,
+                      "Leave out the first STRAIN of each trajectory (a transient not covered by the run's warm-up)")
+      ->check(CLI::NonNegativeNumber);
 
   lubdyn::cli::CampaignArguments campaign_args;
   CLI::App* campaign = app.add_subcommand("campaign", "Parameter sweeps × seeds on Snakemake (local cores or a cluster)");
