@@ -5,6 +5,7 @@ add_executable(lubdyn_unit_tests
   test_neighbour_list.cpp
   test_contact.cpp
   test_solvers.cpp
+  test_subdomains.cpp
   test_adams_bashforth.cpp
   test_cvode.cpp
   test_config.cpp
@@ -19,7 +20,9 @@ add_executable(lubdyn_unit_tests
 target_compile_options(lubdyn_unit_tests PRIVATE ${LUBDYN_WARNINGS})
 target_compile_definitions(lubdyn_unit_tests PRIVATE LUBDYN_EXECUTABLE="$<TARGET_FILE:lubdyn>"
   LUBDYN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-target_link_libraries(lubdyn_unit_tests PRIVATE lubdyn_core GTest::gtest_main hdf5::hdf5)
+target_link_libraries(lubdyn_unit_tests PRIVATE lubdyn_core GTest::gtest_main hdf5::hdf5 SuiteSparse::cholmod)
+# test_subdomains.cpp checks a back-end's private preconditioner class directly.
+target_include_directories(lubdyn_unit_tests PRIVATE ${PROJECT_SOURCE_DIR}/src)
 add_dependencies(lubdyn_unit_tests lubdyn)
 include(GoogleTest)
 # One OpenMP/OpenBLAS thread: Debian's CHOLMOD otherwise oversubscribes 2 cores (NOTES.md).

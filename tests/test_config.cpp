@@ -111,6 +111,16 @@ TEST(Config, KeysOfTheOtherIntegratorOrSolverAreRefused) {
   json h = valid_run();
   h["solver"] = {{"kind", "cg"}, {"preconditioner", "near_contact"}, {"coupling_gap", 0.0}};
   EXPECT_NE(first_error(h).find("solver.coupling_gap"), std::string::npos);
+  json i = valid_run();
+  i["solver"] = {{"kind", "cg"}, {"subdomain_size", 100}};
+  EXPECT_NE(first_error(i).find("solver.subdomain_size: only used with solver.preconditioner = \"near_contact\""),
+            std::string::npos);
+  json j = valid_run();
+  j["solver"] = {{"kind", "cg"}, {"preconditioner", "near_contact"}, {"subdomain_size", -1}};
+  EXPECT_NE(first_error(j).find("solver.subdomain_size"), std::string::npos);
+  json k = valid_run();
+  k["solver"] = {{"kind", "cg"}, {"preconditioner", "near_contact"}, {"subdomain_size", 2.5}};
+  EXPECT_NE(first_error(k).find("solver.subdomain_size"), std::string::npos);
 }
 
 TEST(Config, MissingRequiredKeyAndBothCountAndFraction) {

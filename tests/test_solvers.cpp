@@ -21,10 +21,11 @@ Eigen::VectorXd disturbance_with(mobility::SolverOptions solver, const std::vect
   return m.disturbance();
 }
 
-mobility::SolverOptions near_contact_cg(double tolerance, double coupling_gap) {
+mobility::SolverOptions near_contact_cg(double tolerance, double coupling_gap, int subdomain_size = 0) {
   mobility::SolverOptions s{mobility::SolverKind::cg, tolerance, 100000};
   s.cg_preconditioner = mobility::CgPreconditioner::near_contact;
   s.coupling_gap = coupling_gap;
+  s.subdomain_size = subdomain_size;
   return s;
 }
 
@@ -57,10 +58,12 @@ TEST(Solvers, CholmodKluAndCgAgreeOnManyBodySystem) {
   const Eigen::VectorXd b = disturbance_with(klu, x, l, 0.3);
   const Eigen::VectorXd c = disturbance_with(cg, x, l, 0.3);
   const Eigen::VectorXd d = disturbance_with(near_contact_cg(1e-13, 0.05), x, l, 0.3);
+  const Eigen::VectorXd e = disturbance_with(near_contact_cg(1e-13, 0.05, 20), x, l, 0.3);
   ASSERT_GT(a.norm(), 0.0);
   EXPECT_LE((a - b).norm(), 1e-10 * a.norm());
   EXPECT_LE((a - c).norm(), 1e-8 * a.norm());
   EXPECT_LE((a - d).norm(), 1e-8 * a.norm());  // same κ · tolerance bound as block-Jacobi CG
+  EXPECT_LE((a - e).norm(), 1e-8 * a.norm());  // and with the subdomain (additive Schwarz) split
 }
 
 // With every lubricated pair coupled (coupling gap 0.9 > h_c = 0.5) the preconditioner is A

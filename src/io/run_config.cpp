@@ -72,13 +72,17 @@ void read_common(ConfigReader& r, CommonConfig& c, const std::string& default_ou
         r.choice("solver", "preconditioner", "block_jacobi", {"block_jacobi", "near_contact"}) == "near_contact";
     c.model.solver.cg_preconditioner =
         near_contact ? mobility::CgPreconditioner::near_contact : mobility::CgPreconditioner::block_jacobi;
-    if (near_contact)
+    if (near_contact) {
       c.model.solver.coupling_gap = r.number("solver", "coupling_gap", 0.02, Range::open(0.0, 1.0));
-    else
-      r.reject_if_present("solver", "coupling_gap", "only used with solver.preconditioner = \"near_contact\"");
+      c.model.solver.subdomain_size =
+          static_cast<int>(r.integer("solver", "subdomain_size", 0, Range::closed(0, 1e9)));
+    } else {
+      for (const char* k : {"coupling_gap", "subdomain_size"})
+        r.reject_if_present("solver", k, "only used with solver.preconditioner = \"near_contact\"");
+    }
   } else {
     c.model.solver.kind = solver == "klu" ? mobility::SolverKind::klu : mobility::SolverKind::cholmod;
-    for (const char* k : {"tolerance", "max_iterations", "fallback", "preconditioner", "coupling_gap"})
+    for (const char* k : {"tolerance", "max_iterations", "fallback", "preconditioner", "coupling_gap", "subdomain_size"})
       r.reject_if_present("solver", k, "only used with solver.kind = \"cg\"");
   }
 

@@ -110,8 +110,8 @@ void symmetric_product(const SparseMatrix& a, const Eigen::VectorXd& x, Eigen::V
 
 class NearContactCgSolver final : public MobilitySolver {
  public:
-  NearContactCgSolver(double tolerance, int max_iterations, double coupling_gap)
-      : tolerance_(tolerance), max_iterations_(max_iterations), preconditioner_(coupling_gap) {}
+  NearContactCgSolver(double tolerance, int max_iterations, double coupling_gap, int subdomain_size)
+      : tolerance_(tolerance), max_iterations_(max_iterations), preconditioner_(coupling_gap, subdomain_size) {}
   std::string name() const override { return "cg"; }
   void forget_history() override {
     preconditioner_.reset();
@@ -179,8 +179,8 @@ class NearContactCgSolver final : public MobilitySolver {
 }  // namespace
 
 std::unique_ptr<MobilitySolver> make_near_contact_cg_solver(double tolerance, int max_iterations,
-                                                            double coupling_gap) {
-  return std::make_unique<NearContactCgSolver>(tolerance, max_iterations, coupling_gap);
+                                                            double coupling_gap, int subdomain_size) {
+  return std::make_unique<NearContactCgSolver>(tolerance, max_iterations, coupling_gap, subdomain_size);
 }
 
 std::unique_ptr<MobilitySolver> make_cg_solver(double tolerance, int max_iterations) {

@@ -9,9 +9,16 @@
 //
 // The coupled pairs form a sparse graph (a few per particle), but at φ = 0.45 it percolates
 // and its factor fills in like a 3D mesh: cheap at N ≈ 1000, dominant by N = 4000
-// (PERFORMANCE.md). Its symbolic analysis (AMD) is redone only when a pair outside P's pattern
-// closes below coupling_gap or the neighbour pattern of A changes; the pattern keeps pairs up
-// to 2 × coupling_gap (hysteresis), their blocks entering with their current values. The CG
+// (PERFORMANCE.md). With subdomain_size > 0 the particles are split into subdomains of about
+// that many (subdomain_partition.hpp), each extended by the particles coupled to it, and P⁻¹
+// is replaced by the additive Schwarz sum Σ_s R_sᵀ P_s⁻¹ R_s over the principal submatrices
+// P_s of P on the extended subdomains: every coupled pair lies whole in some P_s, the factor
+// of the block-diagonal diag(P_s) grows linearly with N, and the sum is SPD (each term is PSD
+// and the cores cover every particle). CG pays with more iterations (no coarse space).
+//
+// The symbolic analysis (AMD) is redone only when a pair outside P's pattern closes below
+// coupling_gap or the neighbour pattern of A changes; the pattern keeps pairs up to
+// 2 × coupling_gap (hysteresis), their blocks entering with their current values. The CG
 // solver refactors P only every few tens of steps (cg_solver.cpp).
 #include <cholmod.h>
 
@@ -27,7 +34,7 @@ namespace lubdyn::mobility {
 
 class NearContactPreconditioner {
  public:
-  explicit NearContactPreconditioner(double coupling_gap);
+  NearContactPreconditioner(double coupling_gap, int subdomain_size);
   ~NearContactPreconditioner();
   NearContactPreconditioner(const NearContactPreconditioner&) = delete;
   NearContactPreconditioner& operator=(const NearContactPreconditioner&) = delete;
@@ -45,17 +52,28 @@ class NearContactPreconditioner {
 
  private:
   void build_pattern(const ResistanceMatrix& a);
+  void build_subdomain_copies(const ResistanceMatrix& a);
   void fill_values(const ResistanceMatrix& a);
   void release();
 
   double coupling_gap_;
+  int subdomain_size_;                 // 0: one subdomain
+  // A coupled pair of A inside one subdomain, as the block (high, low) of diag(P_s).
+  struct CopyPair {
+    int low, high;           // copy indices, low < high
+    std::size_t pair;        // pair index of A
+    bool transposed;         // the copy of particle i is `high`
+    int slot = 0;            // rank of `high` among column block low's partners
+  };
   cholmod_common common_{};
   cholmod_sparse* p_ = nullptr;        // lower triangle of P (stype = −1)
   cholmod_factor* factor_ = nullptr;
   CholmodSolveWorkspace workspace_;
   std::vector<std::size_t> coupled_;   // pair indices of A in P's pattern
   std::vector<char> in_pattern_;       // per pair of A
-  std::vector<int> pair_slot_;         // per coupled pair: its rank among column block i's coupled pairs
+  std::vector<int> copy_particle_;     // per block of diag(P_s): its particle
+  std::vector<CopyPair> copy_pairs_;
+  Eigen::VectorXd copy_rhs_, copy_solution_;
   std::int64_t pattern_version_ = -1;
 };
 

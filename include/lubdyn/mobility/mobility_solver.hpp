@@ -23,6 +23,7 @@ struct SolverOptions {
   bool fallback_to_direct = false;  // cg only: redo a failed solve with CHOLMOD
   CgPreconditioner cg_preconditioner = CgPreconditioner::block_jacobi;  // cg only
   double coupling_gap = 0.02;  // near_contact only: pairs with h below it are coupled in P
+  int subdomain_size = 0;      // near_contact only: couple only within subdomains of ~this many particles (0: one)
 };
 
 /// A solve that could not be completed (matrix not positive definite, CG not converged, ...).

@@ -1,0 +1,160 @@
+// The subdomain split of the near-contact preconditioner (subdomain_partition.hpp) and the
+// additive Schwarz preconditioner built on it (near_contact_preconditioner.hpp), each checked
+// against an independent construction from its definition.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <random>
+#include <set>
+
+#include <Eigen/Cholesky>
+#include <Eigen/Dense>
+
+#include "lubdyn/mobility/subdomain_partition.hpp"
+#include "lubdyn/model/suspension_model.hpp"
+#include "lubdyn/simulation/initial_state.hpp"
+#include "mobility/near_contact_preconditioner.hpp"
+#include "test_helpers.hpp"
+
+namespace lubdyn {
+namespace {
+
+using geometry::NeighbourPair;
+
+/// Nearest-neighbour pairs of a periodic n×n×n simple cubic lattice (6 per site).
+std::vector<NeighbourPair> lattice_pairs(int n) {
+  std::vector<NeighbourPair> pairs;
+  const auto site = [n](int x, int y, int z) { return ((x + n) % n) + n * (((y + n) % n) + n * ((z + n) % n)); };
+  for (int z = 0; z < n; ++z)
+    for (int y = 0; y < n; ++y)
+      for (int x = 0; x < n; ++x)
+        for (int b : {site(x + 1, y, z), site(x, y + 1, z), site(x, y, z + 1)}) {
+          const int a = site(x, y, z);
+          pairs.push_back({std::min(a, b), std::max(a, b)});
+        }
+  return pairs;
+}
+
+// Every site gets a subdomain 0..S−1; each subdomain is connected through the pairs (the
+// breadth-first growth and the merge of fragments into a neighbour both keep that); none is a
+// fragment below target/4 (they are merged), and none more than twice the target (a
+// subdomain absorbs only fragments, each < target/4, and in practice few). Same pairs, same answer.
+TEST(SubdomainPartition, LatticeSplitsIntoConnectedSubdomainsOfAboutTargetSize) {
+  const int n = 10, sites = n * n * n, target = 100;
+  const auto pairs = lattice_pairs(n);
+  const std::vector<int> domain = mobility::grow_subdomains(sites, pairs, target);
+  ASSERT_EQ(domain.size(), static_cast<std::size_t>(sites));
+  const int count = *std::max_element(domain.begin(), domain.end()) + 1;
+  EXPECT_GE(count, sites / (2 * target));
+  EXPECT_LE(count, sites / (target / 4));
+  std::vector<int> size(static_cast<std::size_t>(count), 0);
+  for (int d : domain) {
+    ASSERT_GE(d, 0);
+    ++size[static_cast<std::size_t>(d)];
+  }
+  for (int s : size) {
+    EXPECT_GE(s, target / 4);
+    EXPECT_LE(s, 2 * target);
+  }
+  // Connectivity: a breadth-first search inside each subdomain reaches all of it.
+  std::vector<std::vector<int>> adjacent(static_cast<std::size_t>(sites));
+  for (const auto& p : pairs) {
+    adjacent[static_cast<std::size_t>(p.i)].push_back(p.j);
+    adjacent[static_cast<std::size_t>(p.j)].push_back(p.i);
+  }
+  std::vector<char> seen(static_cast<std::size_t>(sites), 0);
+  for (int d = 0; d < count; ++d) {
+    const int start = static_cast<int>(std::find(domain.begin(), domain.end(), d) - domain.begin());
+    std::vector<int> queue{start};
+    seen[static_cast<std::size_t>(start)] = 1;
+    for (std::size_t head = 0; head < queue.size(); ++head)
+      for (int v : adjacent[static_cast<std::size_t>(queue[head])])
+        if (!seen[static_cast<std::size_t>(v)] && domain[static_cast<std::size_t>(v)] == d) {
+          seen[static_cast<std::size_t>(v)] = 1;
+          queue.push_back(v);
+        }
+    EXPECT_EQ(static_cast<int>(queue.size()), size[static_cast<std::size_t>(d)]) << "subdomain " << d;
+  }
+  EXPECT_EQ(mobility::grow_subdomains(sites, pairs, target), domain);
+}
+
+TEST(SubdomainPartition, TargetZeroOrAtLeastNGivesOneSubdomain) {
+  const auto pairs = lattice_pairs(4);
+  for (int target : {0, 64, 1000}) {
+    const auto domain = mobility::grow_subdomains(64, pairs, target);
+    EXPECT_TRUE(std::all_of(domain.begin(), domain.end(), [](int d) { return d == 0; })) << target;
+  }
+}
+
+// apply() of the preconditioner with subdomains equals Σ_s R_sᵀ P_s⁻¹ R_s r computed here from
+// the definition: P = block diagonal of A + the blocks of the pairs with h < 2 × coupling gap
+// (the pattern at a fresh build), subdomain s = the particles grow_subdomains puts in s plus
+// every particle coupled to one of them, P_s the principal submatrix of P on s, inverted by a
+// dense Cholesky. Tolerance: both sides are backward-stable solves of SPD systems with
+// κ(P_s) ≤ ~1e5 (drag ≥ 1, the tightest squeeze ≈ 1/(2h) at h ≈ 2(ε − δ)), so they agree to
+// κ × 1e-16 × a few ≈ 1e-10 relative.
+TEST(NearContactPreconditioner, SubdomainsGiveAdditiveSchwarzOfPrincipalSubmatrices) {
+  const double l = 10.0, strain = 0.3, coupling_gap = 0.05;
+  const int target = 20;
+  auto x = simulation::random_sequential_placement(95, l, 0.8, 7).positions;
+  simulation::remove_overlaps(x, l, 2 * (2e-3 - 1e-4));
+  const int n = static_cast<int>(x.size() / 3);
+  model::SuspensionModel m(geometry::ShearBox::lees_edwards(l), n, testing::paper_parameters(2e-3, 0.5));
+  m.initialize_contacts(strain, x.data());
+  m.assemble(strain, x.data());
+  const mobility::ResistanceMatrix& a = m.resistance();
+
+  const Eigen::MatrixXd dense = Eigen::MatrixXd(a.matrix());
+  Eigen::MatrixXd p = Eigen::MatrixXd::Zero(6 * n, 6 * n);
+  for (int i = 0; i < n; ++i) p.block<6, 6>(6 * i, 6 * i) = dense.block<6, 6>(6 * i, 6 * i);
+  const auto pairs = a.pairs();
+  std::vector<std::pair<int, int>> coupled;
+  for (std::size_t k = 0; k < pairs.size(); ++k)
+    if (a.pair_gap(k) < 2.0 * coupling_gap) {
+      const int i = pairs[k].i, j = pairs[k].j;
+      p.block<6, 6>(6 * i, 6 * j) = dense.block<6, 6>(6 * i, 6 * j);
+      p.block<6, 6>(6 * j, 6 * i) = dense.block<6, 6>(6 * j, 6 * i);
+      coupled.emplace_back(i, j);
+    }
+  const std::vector<int> core = mobility::grow_subdomains(n, pairs, target);
+  const int count = *std::max_element(core.begin(), core.end()) + 1;
+  ASSERT_GE(count, 3) << "the test needs several subdomains";
+  std::vector<std::set<int>> members(static_cast<std::size_t>(count));
+  for (int i = 0; i < n; ++i) members[static_cast<std::size_t>(core[static_cast<std::size_t>(i)])].insert(i);
+  for (const auto& [i, j] : coupled) {
+    members[static_cast<std::size_t>(core[static_cast<std::size_t>(i)])].insert(j);
+    members[static_cast<std::size_t>(core[static_cast<std::size_t>(j)])].insert(i);
+  }
+
+  std::mt19937 rng(3);
+  std::normal_distribution<double> normal;
+  Eigen::VectorXd r(6 * n);
+  for (Eigen::Index k = 0; k < r.size(); ++k) r[k] = normal(rng);
+  Eigen::VectorXd expected = Eigen::VectorXd::Zero(6 * n);
+  std::size_t overlap = 0;
+  for (const auto& s : members) {
+    overlap += s.size();
+    std::vector<int> dof;
+    for (int i : s)
+      for (int c = 0; c < 6; ++c) dof.push_back(6 * i + c);
+    const auto size = static_cast<Eigen::Index>(dof.size());
+    Eigen::MatrixXd ps(size, size);
+    Eigen::VectorXd rs(size);
+    for (Eigen::Index u = 0; u < size; ++u) {
+      rs[u] = r[dof[static_cast<std::size_t>(u)]];
+      for (Eigen::Index v = 0; v < size; ++v) ps(u, v) = p(dof[static_cast<std::size_t>(u)], dof[static_cast<std::size_t>(v)]);
+    }
+    const Eigen::VectorXd zs = ps.llt().solve(rs);
+    for (Eigen::Index u = 0; u < size; ++u) expected[dof[static_cast<std::size_t>(u)]] += zs[u];
+  }
+  ASSERT_GT(overlap, static_cast<std::size_t>(n)) << "the subdomains must overlap for the test to mean something";
+
+  mobility::NearContactPreconditioner preconditioner(coupling_gap, target);
+  preconditioner.update(a);
+  Eigen::VectorXd z;
+  preconditioner.apply(r, z);
+  EXPECT_LE((z - expected).norm(), 1e-10 * expected.norm());
+}
+
+}  // namespace
+}  // namespace lubdyn
