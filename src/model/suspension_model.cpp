@@ -97,6 +97,15 @@ void SuspensionModel::assemble(double strain, const double* x) {
 
 void SuspensionModel::solve_mobility(double strain) {
   mobility::SolveStats stats;
+  // First guess for CG (the direct solvers ignore it): the last two solutions extrapolated
+  // linearly in strain to this one, when this solve lies ahead of them by at most twice their
+  // spacing (AB4 steps; not RK4's repeated stages or CVODE's retried steps, which keep the
+  // last solution). At the paper's Δγ it cuts near-contact CG from 5.9 to 4.1 iterations per
+  // solve (PERFORMANCE.md); any guess converges to the same tolerance.
+  scratch_solution_ = solution_;
+  if (strain > solution_strain_ && solution_strain_ > earlier_strain_ &&
+      strain - solution_strain_ <= 2.0 * (solution_strain_ - earlier_strain_))
+    solution_ += ((strain - solution_strain_) / (solution_strain_ - earlier_strain_)) * (solution_ - earlier_solution_);
   try {
     stats = solver_->solve(resistance_, rhs_, solution_);
   } catch (const mobility::SolveError& e) {
@@ -106,6 +115,9 @@ void SuspensionModel::solve_mobility(double strain) {
     fallback_solver_->solve(resistance_, rhs_, solution_);
     ++counters_.solver_fallbacks;
   }
+  earlier_solution_.swap(scratch_solution_);
+  earlier_strain_ = solution_strain_;
+  solution_strain_ = strain;
   ++counters_.mobility_solves;
   counters_.cg_iterations += stats.iterations;
   counters_.preconditioner_factorizations += stats.preconditioner_factorizations;
@@ -340,6 +352,7 @@ void SuspensionModel::restore(const ModelSnapshot& s) {
   neighbours_.restore(box_, s.neighbour_reference, s.neighbour_reference_strain, s.neighbour_builds);
   resistance_.set_pattern(particles_, neighbours_.pairs());
   solution_ = Eigen::Map<const Eigen::VectorXd>(s.last_solution.data(), solution_.size());
+  solution_strain_ = earlier_strain_ = std::numeric_limits<double>::quiet_NaN();  // as after forget_solver_history()
   slots_synced_for_build_ = -1;
 }
 

@@ -4,6 +4,7 @@
 // Lees–Edwards box or unbounded shear (§5). This is what the integrators see, through
 // integrators::DynamicsModel.
 #include <cstdint>
+#include <limits>
 #include <memory>
 #include <stdexcept>
 #include <unordered_map>
@@ -107,9 +108,14 @@ class SuspensionModel final : public integrators::DynamicsModel {
   /// Register every pair in contact at (strain, x) with a zero spring (start of a run).
   void initialize_contacts(double strain, const double* x);
   ModelSnapshot snapshot() const;
-  /// Make the next solve independent of earlier ones (MobilitySolver::forget_history).
-  /// Called by the run driver at every checkpoint and frame.
-  void forget_solver_history() { solver_->forget_history(); }
+  /// Make the next solves independent of earlier ones besides the last solution
+  /// (MobilitySolver::forget_history, and the extrapolated first guess restarts from the
+  /// last solution alone). Called by the run driver at every checkpoint and frame, so that
+  /// a run resumed there repeats the uninterrupted one bit for bit.
+  void forget_solver_history() {
+    solver_->forget_history();
+    solution_strain_ = earlier_strain_ = std::numeric_limits<double>::quiet_NaN();
+  }
   /// Restore a snapshot taken from a model with the same box, N and parameters. The next
   /// evaluation then reproduces the original run bit for bit (direct solvers and CG).
   void restore(const ModelSnapshot& snapshot);
@@ -172,6 +178,11 @@ class SuspensionModel final : public integrators::DynamicsModel {
   std::unique_ptr<mobility::MobilitySolver> solver_;
   Eigen::VectorXd rhs_;
   Eigen::VectorXd solution_;
+  // The solution before solution_ and the strains both were solved at (NaN: none), for the
+  // extrapolated first guess of the iterative solve (solve_mobility).
+  Eigen::VectorXd earlier_solution_, scratch_solution_;
+  double solution_strain_ = std::numeric_limits<double>::quiet_NaN();
+  double earlier_strain_ = std::numeric_limits<double>::quiet_NaN();
   std::unordered_map<std::uint64_t, Contact> contacts_;
   double min_gap_ = 0.0;
   std::pair<int, int> min_gap_pair_{-1, -1};
