@@ -1,6 +1,7 @@
-// Google Benchmark suite: the pieces of one time step on the saved sheared configuration of
-// the paper's densest system (N = 859, φ = 0.45, ε = 2e-3, μ = 0.5, strain 3; made by
-// bench/configs/make_state_N859.json), so figures compare across commits.
+// Google Benchmark suite: the pieces of one time step on the saved steady-state configuration
+// of the paper's densest system (N = 859, φ = 0.45, ε = 2e-3, μ = 0.5, strain 63: the last
+// frame of validation/bench/longrun_dt2e-4.json, well past the N_c plateau at ~15; see
+// bench/data/README.md), so figures compare across commits.
 //   build/bench/lubdyn_benchmarks                       # everything (a few minutes)
 //   build/bench/lubdyn_benchmarks --benchmark_filter=Solve
 // One thread: run with OMP_THREAD_LIMIT=1 OPENBLAS_NUM_THREADS=1 for one-core figures.
@@ -17,12 +18,12 @@ namespace lubdyn {
 namespace {
 
 constexpr double kBoxLength = 20.0;
-constexpr double kStrain = 3.0;
+constexpr double kStrain = 63.0;
 constexpr double kStep = 2e-4;  // the paper's Δγ
 
 const std::vector<double>& saved_state() {
   static const std::vector<double> positions = simulation::read_positions_csv(
-      std::string(LUBDYN_BENCH_DATA) + "/state_N859_phi045_eps2e-3_mu05_strain3.csv");
+      std::string(LUBDYN_BENCH_DATA) + "/state_N859_phi045_eps2e-3_mu05_strain63.csv");
   return positions;
 }
 
@@ -138,6 +139,15 @@ void BM_FullStepNearContact(benchmark::State& state) {
 BENCHMARK(BM_FullStepNearContact)
     ->ArgsProduct({{10, 30, 100, 200, 500}, {6, 10}})
     ->Unit(benchmark::kMillisecond);
+
+// Full steps with the near-contact preconditioner split into subdomains (additive Schwarz):
+// argument the subdomain size in particles (0: one subdomain), coupling gap 0.02, tolerance 1e-6.
+void BM_FullStepSubdomains(benchmark::State& state) {
+  auto options = solver_from_index(5);
+  options.subdomain_size = static_cast<int>(state.range(0));
+  run_full_steps(state, options);
+}
+BENCHMARK(BM_FullStepSubdomains)->Arg(0)->Arg(100)->Arg(250)->Arg(500)->Unit(benchmark::kMillisecond);
 
 // A full step per solver setting.
 void BM_FullStep(benchmark::State& state) {

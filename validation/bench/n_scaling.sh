@@ -4,16 +4,20 @@
 # shear with the near-contact CG (a sheared, not a steady, state: steady state at N = 4000
 # takes hours), its last frame saved as CSV, then from that state short timed runs with each
 # solver setting. Prints one table row per (N, setting) and the fitted exponent of
-# seconds-per-strain ∝ N^b per setting. Usage (repository root, after building):
-#   bash validation/bench/n_scaling.sh [out/n_scaling] ["250 500 859 2000 4000"]
+# seconds-per-strain ∝ N^b per setting. A state already in OUT is reused (so that settings
+# measured at different times see the same states). Usage (repository root, after building):
+#   bash validation/bench/n_scaling.sh [OUT=out/n_scaling] ["250 500 859 2000 4000"] ["SETTING ..."]
+# SETTING: near_contact_1e-6 near_contact_1e-10 near_contact_1e-6_subdomains100
+# block_jacobi_1e-6 cholmod (default: all).
 set -euo pipefail
 out="${1:-out/n_scaling}"
 sizes="${2:-250 500 859 2000 4000}"
+settings="${3:-near_contact_1e-6 near_contact_1e-10 near_contact_1e-6_subdomains100 block_jacobi_1e-6 cholmod}"
 lubdyn="$PWD/build/src/lubdyn"
 py=/usr/bin/python3
 mkdir -p "$out"
 table="$out/n_scaling.csv"
-echo "N,setting,steps,mobility_solves,cg_iterations,wall_seconds,seconds_per_strain,ms_per_solve,peak_rss_mb" > "$table"
+[ -f "$table" ] || echo "N,setting,steps,mobility_solves,cg_iterations,wall_seconds,seconds_per_strain,ms_per_solve,peak_rss_mb" > "$table"
 
 config() {  # N L dir solver-json strain [initial_state strain0]
   local state=""
@@ -34,15 +38,20 @@ JSON
 fast='{"kind": "cg", "preconditioner": "near_contact", "tolerance": 1e-6}'
 for n in $sizes; do
   l=$($py -c "import math; print(round((${n} * 4 * math.pi / 3 / 0.45) ** (1 / 3), 6))")
-  config "$n" "$l" "$out/state_$n" "$fast" 0.5 > "$out/state_$n.json"
-  "$lubdyn" run "$out/state_$n.json" --force --quiet --threads 1
-  $py validation/adaptive/export_last_frame.py "$out/state_$n/trajectory.h5" "$out/state_$n.csv" > /dev/null
-  for setting in near_contact_1e-6 near_contact_1e-10 block_jacobi_1e-6 cholmod; do
+  if [ ! -f "$out/state_$n.csv" ]; then
+    config "$n" "$l" "$out/state_$n" "$fast" 0.5 > "$out/state_$n.json"
+    "$lubdyn" run "$out/state_$n.json" --force --quiet --threads 1
+    $py validation/adaptive/export_last_frame.py "$out/state_$n/trajectory.h5" "$out/state_$n.csv" > /dev/null
+  fi
+  for setting in $settings; do
     case $setting in
       near_contact_1e-6) solver="$fast"; strain=0.1 ;;
       near_contact_1e-10) solver='{"kind": "cg", "preconditioner": "near_contact", "tolerance": 1e-10}'; strain=0.1 ;;
+      near_contact_1e-6_subdomains100)
+        solver='{"kind": "cg", "preconditioner": "near_contact", "tolerance": 1e-6, "subdomain_size": 100}'; strain=0.1 ;;
       block_jacobi_1e-6) solver='{"kind": "cg", "tolerance": 1e-6}'; strain=0.1 ;;
       cholmod) solver='{"kind": "cholmod"}'; strain=0.01 ;;  # 50 steps: enough for ms per solve
+      *) echo "n_scaling.sh: unknown setting '$setting'" >&2; exit 2 ;;
     esac
     dir="$out/run_${n}_$setting"
     config "$n" "$l" "$dir" "$solver" "$strain" "$PWD/$out/state_$n.csv" 0.5 > "$dir.json"
