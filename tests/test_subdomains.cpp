@@ -93,16 +93,33 @@ TEST(SubdomainPartition, TargetZeroOrAtLeastNGivesOneSubdomain) {
 // dense Cholesky. Tolerance: both sides are backward-stable solves of SPD systems with
 // κ(P_s) ≤ ~1e5 (drag ≥ 1, the tightest squeeze ≈ 1/(2h) at h ≈ 2(ε − δ)), so they agree to
 // κ × 1e-16 × a few ≈ 1e-10 relative.
-TEST(NearContactPreconditioner, SubdomainsGiveAdditiveSchwarzOfPrincipalSubmatrices) {
-  const double l = 10.0, strain = 0.3, coupling_gap = 0.05;
-  const int target = 20;
+/// The resistance matrix of N = 95 at φ = 0.4 in a box of 10 after overlap removal (many
+/// lubricated pairs, some in contact), assembled at strain 0.3.
+model::SuspensionModel assembled_test_system() {
+  const double l = 10.0, strain = 0.3;
   auto x = simulation::random_sequential_placement(95, l, 0.8, 7).positions;
   simulation::remove_overlaps(x, l, 2 * (2e-3 - 1e-4));
   const int n = static_cast<int>(x.size() / 3);
   model::SuspensionModel m(geometry::ShearBox::lees_edwards(l), n, testing::paper_parameters(2e-3, 0.5));
   m.initialize_contacts(strain, x.data());
   m.assemble(strain, x.data());
+  return m;
+}
+
+Eigen::VectorXd random_vector(Eigen::Index size) {
+  std::mt19937 rng(3);
+  std::normal_distribution<double> normal;
+  Eigen::VectorXd r(size);
+  for (Eigen::Index k = 0; k < size; ++k) r[k] = normal(rng);
+  return r;
+}
+
+TEST(NearContactPreconditioner, SubdomainsGiveAdditiveSchwarzOfPrincipalSubmatrices) {
+  const double coupling_gap = 0.05;
+  const int target = 20;
+  const model::SuspensionModel m = assembled_test_system();
   const mobility::ResistanceMatrix& a = m.resistance();
+  const int n = a.particles();
 
   const Eigen::MatrixXd dense = Eigen::MatrixXd(a.matrix());
   Eigen::MatrixXd p = Eigen::MatrixXd::Zero(6 * n, 6 * n);
@@ -126,10 +143,7 @@ TEST(NearContactPreconditioner, SubdomainsGiveAdditiveSchwarzOfPrincipalSubmatri
     members[static_cast<std::size_t>(core[static_cast<std::size_t>(j)])].insert(i);
   }
 
-  std::mt19937 rng(3);
-  std::normal_distribution<double> normal;
-  Eigen::VectorXd r(6 * n);
-  for (Eigen::Index k = 0; k < r.size(); ++k) r[k] = normal(rng);
+  const Eigen::VectorXd r = random_vector(6 * n);
   Eigen::VectorXd expected = Eigen::VectorXd::Zero(6 * n);
   std::size_t overlap = 0;
   for (const auto& s : members) {
@@ -154,6 +168,28 @@ TEST(NearContactPreconditioner, SubdomainsGiveAdditiveSchwarzOfPrincipalSubmatri
   Eigen::VectorXd z;
   preconditioner.apply(r, z);
   EXPECT_LE((z - expected).norm(), 1e-10 * expected.norm());
+}
+
+// With a coupling gap below every gap no pair is coupled: the subdomains do not overlap, the
+// blocks of diag(P_s) are the particles in subdomain order, and P⁻¹ must be block Jacobi,
+// z_i = A_ii⁻¹ r_i, in particle order (a gather/scatter slip would permute it). 6×6 solves of
+// blocks with κ ≲ 1e3: 1e-12.
+TEST(NearContactPreconditioner, SubdomainsWithoutCouplingsAreBlockJacobiInParticleOrder) {
+  const model::SuspensionModel m = assembled_test_system();
+  const mobility::ResistanceMatrix& a = m.resistance();
+  const int n = a.particles();
+  const std::vector<int> core = mobility::grow_subdomains(n, a.pairs(), 20);
+  ASSERT_GE(*std::max_element(core.begin(), core.end()), 2) << "the test needs several subdomains";
+  for (std::size_t k = 0; k < a.pairs().size(); ++k) ASSERT_GT(a.pair_gap(k), 2e-7);  // so none is coupled
+  const Eigen::VectorXd r = random_vector(6 * n);
+  Eigen::VectorXd expected(6 * n);
+  for (int i = 0; i < n; ++i)
+    expected.segment<6>(6 * i) = a.diagonal_block(i).llt().solve(Eigen::Matrix<double, 6, 1>(r.segment<6>(6 * i)));
+  mobility::NearContactPreconditioner preconditioner(1e-7, 20);
+  preconditioner.update(a);
+  Eigen::VectorXd z;
+  preconditioner.apply(r, z);
+  EXPECT_LE((z - expected).norm(), 1e-12 * expected.norm());
 }
 
 }  // namespace

@@ -63,6 +63,9 @@ void NearContactPreconditioner::build_subdomain_copies(const ResistanceMatrix& a
       copy_particle_.push_back(p);
     }
   }
+  identity_copies_ = copy_particle_.size() == static_cast<std::size_t>(particles);
+  for (std::size_t e = 0; identity_copies_ && e < copy_particle_.size(); ++e)
+    identity_copies_ = copy_particle_[e] == static_cast<int>(e);
   // The coupled pairs, once per subdomain that holds both particles, as pairs of copies.
   copy_pairs_.clear();
   for (std::size_t k : coupled_)
@@ -144,12 +147,12 @@ void NearContactPreconditioner::update(const ResistanceMatrix& a) {
 }
 
 void NearContactPreconditioner::apply(const Eigen::VectorXd& r, Eigen::VectorXd& z) {
-  const std::size_t copies = copy_particle_.size();
-  if (6 * copies == static_cast<std::size_t>(r.size())) {  // one subdomain: the copies are the particles
+  if (identity_copies_) {  // one subdomain (or no overlap, in particle order): P's blocks are the particles
     workspace_.solve(factor_, r, z, &common_, "near-contact preconditioner: ");
     return;
   }
   // Additive Schwarz: z = Σ_s R_sᵀ P_s⁻¹ R_s r, all subdomains in one block-diagonal solve.
+  const std::size_t copies = copy_particle_.size();
   copy_rhs_.resize(static_cast<Eigen::Index>(6 * copies));
   for (std::size_t e = 0; e < copies; ++e)
     copy_rhs_.segment<6>(static_cast<Eigen::Index>(6 * e)) = r.segment<6>(6 * copy_particle_[e]);

@@ -72,6 +72,7 @@ class NearContactPreconditioner {
   std::vector<std::size_t> coupled_;   // pair indices of A in P's pattern
   std::vector<char> in_pattern_;       // per pair of A
   std::vector<int> copy_particle_;     // per block of diag(P_s): its particle
+  bool identity_copies_ = true;        // copy e is particle e (no gather/scatter needed)
   std::vector<CopyPair> copy_pairs_;
   Eigen::VectorXd copy_rhs_, copy_solution_;
   std::int64_t pattern_version_ = -1;
