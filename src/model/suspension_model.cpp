@@ -99,9 +99,9 @@ void SuspensionModel::solve_mobility(double strain) {
   mobility::SolveStats stats;
   // First guess for CG (the direct solvers ignore it): the last two solutions extrapolated
   // linearly in strain to this one, when this solve lies ahead of them by at most twice their
-  // spacing (AB4 steps; not RK4's repeated stages or CVODE's retried steps, which keep the
-  // last solution). At the paper's Δγ it cuts near-contact CG from 5.9 to 4.1 iterations per
-  // solve (PERFORMANCE.md); any guess converges to the same tolerance.
+  // spacing (AB4's steps, CVODE's forward evaluations; RK4's repeated stages and CVODE's
+  // retried steps keep the last solution). At the paper's Δγ it cuts near-contact CG from 5.9
+  // to 4.1 iterations per solve (PERFORMANCE.md); any guess converges to the same tolerance.
   scratch_solution_ = solution_;
   if (strain > solution_strain_ && solution_strain_ > earlier_strain_ &&
       strain - solution_strain_ <= 2.0 * (solution_strain_ - earlier_strain_))
