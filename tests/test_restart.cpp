@@ -138,6 +138,37 @@ TEST_F(Restart, NearContactCgRunExtendedByResumeIsBitwiseIdentical) {
   EXPECT_EQ(j1.at("preconditioner_factorizations"), j2.at("preconditioner_factorizations"));
 }
 
+// The same after SIGKILL, with the near-contact CG, whose reused factor and extrapolated first
+// guess are not checkpointed: the resumed run must forget them exactly where the
+// uninterrupted one did. (It did not while a checkpoint recorded itself as still due: the
+// resumed run then wrote, and forgot at, an extra checkpoint after its first step.)
+TEST_F(Restart, NearContactCgSigkillThenResumeIsBitwiseIdentical) {
+  const nlohmann::json ab4 = {{"kind", "ab4"}, {"dt", 2e-4}};
+  const nlohmann::json cg = {{"kind", "cg"}, {"preconditioner", "near_contact"}, {"tolerance", 1e-6}};
+  auto whole = config_for(base_ / "nck-whole", ab4);
+  whole["solver"] = cg;
+  testing::write_text(base_ / "nck-whole.json", whole.dump());
+  ASSERT_EQ(testing::run_lubdyn("run --quiet " + (base_ / "nck-whole.json").string(), base_).status, 0);
+  const fs::path out = base_ / "nck-killed";
+  auto killed = config_for(out, ab4);
+  killed["solver"] = cg;
+  testing::write_text(base_ / "nck-killed.json", killed.dump());
+  const int status = run_and_signal(base_ / "nck-killed.json", out / "checkpoint.h5.prev", SIGKILL);
+  ASSERT_TRUE(WIFSIGNALED(status) && WTERMSIG(status) == SIGKILL) << status;
+  const auto r = testing::run_lubdyn("run --quiet --resume " + (base_ / "nck-killed.json").string(), base_);
+  ASSERT_EQ(r.status, 0) << r.err;
+  for (const char* set : {"/particles/all/position/value", "/particles/all/velocity/value"}) {
+    const auto a = read_all(base_ / "nck-whole" / "trajectory.h5", set);
+    const auto b = read_all(out / "trajectory.h5", set);
+    ASSERT_EQ(a.size(), b.size()) << set;
+    EXPECT_TRUE(a == b) << set << " differs after resume";
+  }
+  std::ifstream s1(base_ / "nck-whole" / "summary.json"), s2(out / "summary.json");
+  const auto j1 = nlohmann::json::parse(s1), j2 = nlohmann::json::parse(s2);
+  EXPECT_EQ(j1.at("cg_iterations"), j2.at("cg_iterations"));
+  EXPECT_EQ(j2.at("segments").get<int>(), 2);
+}
+
 TEST_F(Restart, SigtermWritesCheckpointAndExitsNonZero) {
   const fs::path out = base_ / "terminated";
   testing::write_text(base_ / "t.json", config_for(out, {{"kind", "ab4"}, {"dt", 2e-4}}).dump());

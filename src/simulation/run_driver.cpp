@@ -242,9 +242,12 @@ class RunDriver {
         }
       }
       if (progress_.strain >= progress_.next_checkpoint - tolerance()) {
-        write_checkpoint(seconds_since(wall_start));
+        // Advance first: the checkpoint must record the next one, or a run resumed from it
+        // writes (and forgets its solver history at) an extra checkpoint after its first
+        // step, which the uninterrupted run does not.
         while (progress_.next_checkpoint <= progress_.strain + tolerance())
           progress_.next_checkpoint += config_.run.checkpoint_interval;
+        write_checkpoint(seconds_since(wall_start));
       }
       if (const int signal = stop_signal.load()) {
         write_checkpoint(seconds_since(wall_start));
