@@ -4,7 +4,8 @@
 # shear with the near-contact CG (a sheared, not a steady, state: steady state at N = 4000
 # takes hours), its last frame saved as CSV, then from that state short timed runs with each
 # solver setting. Prints one table row per (N, setting) and the fitted exponent of
-# seconds-per-strain ∝ N^b per setting. A state already in OUT is reused (so that settings
+# seconds-per-strain ∝ N^b per setting (rows are appended to OUT/n_scaling.csv; the fit uses
+# all its rows). A state already in OUT is reused (so that settings
 # measured at different times see the same states). Usage (repository root, after building):
 #   bash validation/bench/n_scaling.sh [OUT=out/n_scaling] ["250 500 859 2000 4000"] ["SETTING ..."]
 # SETTING: near_contact_1e-6 near_contact_1e-10 near_contact_1e-6_subdomains100
