@@ -352,7 +352,7 @@ void SuspensionModel::restore(const ModelSnapshot& s) {
   neighbours_.restore(box_, s.neighbour_reference, s.neighbour_reference_strain, s.neighbour_builds);
   resistance_.set_pattern(particles_, neighbours_.pairs());
   solution_ = Eigen::Map<const Eigen::VectorXd>(s.last_solution.data(), solution_.size());
-  solution_strain_ = earlier_strain_ = std::numeric_limits<double>::quiet_NaN();  // as after forget_solver_history()
+  forget_solver_history();  // the snapshot holds the last solution only (as at a checkpoint)
   slots_synced_for_build_ = -1;
 }
 
