@@ -12,6 +12,7 @@
 #include <chrono>
 #include <cmath>
 #include <fstream>
+#include <initializer_list>
 #include <thread>
 
 #include <nlohmann/json.hpp>
@@ -48,6 +49,28 @@ std::vector<double> read_all(const fs::path& file, const char* dataset) {
 }
 
 /// Start lubdyn on `config`, wait until `trigger` exists, then send `sig`; returns the status.
+/// Each listed dataset of run `b`'s trajectory equals run `a`'s bit for bit.
+void expect_same_datasets(const fs::path& a, const fs::path& b, std::initializer_list<const char*> sets) {
+  for (const char* set : sets) {
+    const auto x = read_all(a / "trajectory.h5", set);
+    const auto y = read_all(b / "trajectory.h5", set);
+    ASSERT_EQ(x.size(), y.size()) << set;
+    EXPECT_TRUE(x == y) << set << " differs after resume";
+  }
+}
+
+nlohmann::json read_summary(const fs::path& run) {
+  std::ifstream in(run / "summary.json");
+  return nlohmann::json::parse(in);
+}
+
+/// config_for with AB4 at the paper's step and the near-contact CG at 1e-6.
+nlohmann::json near_contact_config_for(const fs::path& out) {
+  auto c = config_for(out, {{"kind", "ab4"}, {"dt", 2e-4}});
+  c["solver"] = {{"kind", "cg"}, {"preconditioner", "near_contact"}, {"tolerance", 1e-6}};
+  return c;
+}
+
 int run_and_signal(const fs::path& config, const fs::path& trigger, int sig) {
   const std::string exe = LUBDYN_EXECUTABLE;
   std::vector<std::string> args = {exe, "run", "--quiet", config.string()};
@@ -90,16 +113,11 @@ TEST_F(Restart, SigkillThenResumeIsBitwiseIdentical) {
   EXPECT_FALSE(read_all(out / "trajectory.h5", "/particles/all/position/time").empty());
   const auto r = testing::run_lubdyn("run --quiet --resume " + (base_ / "k.json").string(), base_);
   ASSERT_EQ(r.status, 0) << r.err;
-  for (const char* set : {"/particles/all/position/value", "/particles/all/velocity/value",
-                          "/particles/all/angular_velocity/value", "/observables/contacts_per_particle/value",
-                          "/contacts/spring", "/particles/all/position/time"}) {
-    const auto a = read_all(base_ / "uninterrupted" / "trajectory.h5", set);
-    const auto b = read_all(out / "trajectory.h5", set);
-    ASSERT_EQ(a.size(), b.size()) << set;
-    EXPECT_TRUE(a == b) << set << " differs after resume";
-  }
-  std::ifstream s1(base_ / "uninterrupted" / "summary.json"), s2(out / "summary.json");
-  const auto j1 = nlohmann::json::parse(s1), j2 = nlohmann::json::parse(s2);
+  expect_same_datasets(base_ / "uninterrupted", out,
+                       {"/particles/all/position/value", "/particles/all/velocity/value",
+                        "/particles/all/angular_velocity/value", "/observables/contacts_per_particle/value",
+                        "/contacts/spring", "/particles/all/position/time"});
+  const auto j1 = read_summary(base_ / "uninterrupted"), j2 = read_summary(out);
   EXPECT_EQ(j1.at("mobility_solves"), j2.at("mobility_solves"));
   EXPECT_EQ(j1.at("contacts_per_particle_mean"), j2.at("contacts_per_particle_mean"));
   EXPECT_EQ(j2.at("segments").get<int>(), 2);
@@ -110,14 +128,9 @@ TEST_F(Restart, SigkillThenResumeIsBitwiseIdentical) {
 // (here: it ends at strain 0.3, where the uninterrupted run writes a periodic checkpoint) and
 // extended with --resume must then give the uninterrupted run's frames bit for bit.
 TEST_F(Restart, NearContactCgRunExtendedByResumeIsBitwiseIdentical) {
-  const nlohmann::json ab4 = {{"kind", "ab4"}, {"dt", 2e-4}};
-  const nlohmann::json cg = {{"kind", "cg"}, {"preconditioner", "near_contact"}, {"tolerance", 1e-6}};
-  auto whole = config_for(base_ / "nc-whole", ab4);
-  whole["solver"] = cg;
-  testing::write_text(base_ / "nc-whole.json", whole.dump());
+  testing::write_text(base_ / "nc-whole.json", near_contact_config_for(base_ / "nc-whole").dump());
   ASSERT_EQ(testing::run_lubdyn("run --quiet " + (base_ / "nc-whole.json").string(), base_).status, 0);
-  auto part = config_for(base_ / "nc-part", ab4);
-  part["solver"] = cg;
+  auto part = near_contact_config_for(base_ / "nc-part");
   part["run"]["strain"] = 0.2;  // + 0.1 warm-up: ends at the periodic checkpoint at 0.3
   testing::write_text(base_ / "nc-part.json", part.dump());
   ASSERT_EQ(testing::run_lubdyn("run --quiet " + (base_ / "nc-part.json").string(), base_).status, 0);
@@ -125,15 +138,10 @@ TEST_F(Restart, NearContactCgRunExtendedByResumeIsBitwiseIdentical) {
   testing::write_text(base_ / "nc-part.json", part.dump());
   const auto r = testing::run_lubdyn("run --quiet --resume " + (base_ / "nc-part.json").string(), base_);
   ASSERT_EQ(r.status, 0) << r.err;
-  for (const char* set : {"/particles/all/position/value", "/particles/all/velocity/value",
-                          "/particles/all/angular_velocity/value"}) {
-    const auto a = read_all(base_ / "nc-whole" / "trajectory.h5", set);
-    const auto b = read_all(base_ / "nc-part" / "trajectory.h5", set);
-    ASSERT_EQ(a.size(), b.size()) << set;
-    EXPECT_TRUE(a == b) << set << " differs after resume";
-  }
-  std::ifstream s1(base_ / "nc-whole" / "summary.json"), s2(base_ / "nc-part" / "summary.json");
-  const auto j1 = nlohmann::json::parse(s1), j2 = nlohmann::json::parse(s2);
+  expect_same_datasets(base_ / "nc-whole", base_ / "nc-part",
+                       {"/particles/all/position/value", "/particles/all/velocity/value",
+                        "/particles/all/angular_velocity/value"});
+  const auto j1 = read_summary(base_ / "nc-whole"), j2 = read_summary(base_ / "nc-part");
   EXPECT_EQ(j1.at("cg_iterations"), j2.at("cg_iterations"));
   EXPECT_EQ(j1.at("preconditioner_factorizations"), j2.at("preconditioner_factorizations"));
 }
@@ -143,28 +151,16 @@ TEST_F(Restart, NearContactCgRunExtendedByResumeIsBitwiseIdentical) {
 // uninterrupted one did. (It did not while a checkpoint recorded itself as still due: the
 // resumed run then wrote, and forgot at, an extra checkpoint after its first step.)
 TEST_F(Restart, NearContactCgSigkillThenResumeIsBitwiseIdentical) {
-  const nlohmann::json ab4 = {{"kind", "ab4"}, {"dt", 2e-4}};
-  const nlohmann::json cg = {{"kind", "cg"}, {"preconditioner", "near_contact"}, {"tolerance", 1e-6}};
-  auto whole = config_for(base_ / "nck-whole", ab4);
-  whole["solver"] = cg;
-  testing::write_text(base_ / "nck-whole.json", whole.dump());
+  testing::write_text(base_ / "nck-whole.json", near_contact_config_for(base_ / "nck-whole").dump());
   ASSERT_EQ(testing::run_lubdyn("run --quiet " + (base_ / "nck-whole.json").string(), base_).status, 0);
   const fs::path out = base_ / "nck-killed";
-  auto killed = config_for(out, ab4);
-  killed["solver"] = cg;
-  testing::write_text(base_ / "nck-killed.json", killed.dump());
+  testing::write_text(base_ / "nck-killed.json", near_contact_config_for(out).dump());
   const int status = run_and_signal(base_ / "nck-killed.json", out / "checkpoint.h5.prev", SIGKILL);
   ASSERT_TRUE(WIFSIGNALED(status) && WTERMSIG(status) == SIGKILL) << status;
   const auto r = testing::run_lubdyn("run --quiet --resume " + (base_ / "nck-killed.json").string(), base_);
   ASSERT_EQ(r.status, 0) << r.err;
-  for (const char* set : {"/particles/all/position/value", "/particles/all/velocity/value"}) {
-    const auto a = read_all(base_ / "nck-whole" / "trajectory.h5", set);
-    const auto b = read_all(out / "trajectory.h5", set);
-    ASSERT_EQ(a.size(), b.size()) << set;
-    EXPECT_TRUE(a == b) << set << " differs after resume";
-  }
-  std::ifstream s1(base_ / "nck-whole" / "summary.json"), s2(out / "summary.json");
-  const auto j1 = nlohmann::json::parse(s1), j2 = nlohmann::json::parse(s2);
+  expect_same_datasets(base_ / "nck-whole", out, {"/particles/all/position/value", "/particles/all/velocity/value"});
+  const auto j1 = read_summary(base_ / "nck-whole"), j2 = read_summary(out);
   EXPECT_EQ(j1.at("cg_iterations"), j2.at("cg_iterations"));
   EXPECT_EQ(j2.at("segments").get<int>(), 2);
 }
