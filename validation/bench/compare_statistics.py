@@ -17,28 +17,23 @@ import os
 import h5py
 import numpy as np
 
-parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-parser.add_argument("runs", nargs="+")
-parser.add_argument("--skip", type=float, default=0.5, help="strain skipped at the start of each run")
-parser.add_argument("--blocks", type=int, default=5)
-parser.add_argument("--json", help="write the table here")
-args = parser.parse_args()
-
 OBSERVABLES = ["contacts_per_particle", "sigma2_Uy", "sigma2_Omega"]
 
 
-def statistics(run):
+def block_mean_and_stderr(values, blocks):
+    """Mean of a time series and its standard error from the means of `blocks` consecutive blocks."""
+    means = np.array([b.mean() for b in np.array_split(values, blocks)])
+    return {"mean": float(values.mean()), "stderr": float(means.std(ddof=1) / math.sqrt(len(means)))}
+
+
+def statistics(run, skip, blocks):
     out = {"run": run}
     with h5py.File(os.path.join(run, "trajectory.h5"), "r") as f:
         for name in OBSERVABLES:
             group = f["observables"][name]
             time = group["time"][:]
             value = group["value"][:]
-            value = value[time >= time[0] + args.skip]
-            blocks = np.array_split(value, args.blocks)
-            means = np.array([b.mean() for b in blocks])
-            out[name] = {"mean": float(value.mean()),
-                         "stderr": float(means.std(ddof=1) / math.sqrt(len(means)))}
+            out[name] = block_mean_and_stderr(value[time >= time[0] + skip], blocks)
     summary = json.load(open(os.path.join(run, "summary.json")))
     for key in ("solver", "seconds_per_strain", "mobility_solves", "cg_iterations", "steps"):
         out[key] = summary.get(key)
@@ -56,25 +51,36 @@ def position_difference(run, reference_run):
         return {"after_strain": strain, "rms": float(np.sqrt((d ** 2).mean())), "max": float(d.max())}
 
 
-table = [statistics(r) for r in args.runs]
-reference = table[0]
-for row in table[1:]:
-    row["position_difference"] = position_difference(row["run"], reference["run"])
-for row in table:
-    print(f"{row['run']}: {row['seconds_per_strain']:.1f} s/strain, {row['mobility_solves']} solves, "
-          f"{row['cg_iterations']} CG iterations")
-    for name in OBSERVABLES:
-        s = row[name]
-        line = f"  {name:<22} {s['mean']:.5f} ± {s['stderr']:.5f}"
-        if row is not reference:
-            r = reference[name]
-            z = abs(s["mean"] - r["mean"]) / math.hypot(s["stderr"], r["stderr"])
-            row[name]["z_vs_reference"] = z
-            line += f"   Δ = {s['mean'] - r['mean']:+.5f} ({z:.2f} combined s.e.)"
-        print(line)
-    if "position_difference" in row:
-        p = row["position_difference"]
-        print(f"  positions after {p['after_strain']:.2f} strain: RMS difference {p['rms']:.2e}, largest {p['max']:.2e}")
-if args.json:
-    with open(args.json, "w") as f:
-        json.dump({"skip_strain": args.skip, "blocks": args.blocks, "runs": table}, f, indent=2)
+def main():
+    parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    parser.add_argument("runs", nargs="+")
+    parser.add_argument("--skip", type=float, default=0.5, help="strain skipped at the start of each run")
+    parser.add_argument("--blocks", type=int, default=5)
+    parser.add_argument("--json", help="write the table here")
+    args = parser.parse_args()
+    table = [statistics(r, args.skip, args.blocks) for r in args.runs]
+    reference = table[0]
+    for row in table[1:]:
+        row["position_difference"] = position_difference(row["run"], reference["run"])
+    for row in table:
+        print(f"{row['run']}: {row['seconds_per_strain']:.1f} s/strain, {row['mobility_solves']} solves, "
+              f"{row['cg_iterations']} CG iterations")
+        for name in OBSERVABLES:
+            s = row[name]
+            line = f"  {name:<22} {s['mean']:.5f} ± {s['stderr']:.5f}"
+            if row is not reference:
+                r = reference[name]
+                z = abs(s["mean"] - r["mean"]) / math.hypot(s["stderr"], r["stderr"])
+                row[name]["z_vs_reference"] = z
+                line += f"   Δ = {s['mean'] - r['mean']:+.5f} ({z:.2f} combined s.e.)"
+            print(line)
+        if "position_difference" in row:
+            p = row["position_difference"]
+            print(f"  positions after {p['after_strain']:.2f} strain: RMS difference {p['rms']:.2e}, largest {p['max']:.2e}")
+    if args.json:
+        with open(args.json, "w") as f:
+            json.dump({"skip_strain": args.skip, "blocks": args.blocks, "runs": table}, f, indent=2)
+
+
+if __name__ == "__main__":
+    main()

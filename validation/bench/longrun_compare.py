@@ -21,15 +21,14 @@ import subprocess
 import h5py
 import numpy as np
 
+from compare_statistics import OBSERVABLES, block_mean_and_stderr  # same directory
+
 parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
 parser.add_argument("--group", nargs="+", action="append", required=True, metavar=("LABEL", "DIR:SKIP"))
 parser.add_argument("--lubdyn", default="build/src/lubdyn")
 parser.add_argument("--blocks", type=int, default=5)
 parser.add_argument("--json", help="write the table here")
 args = parser.parse_args()
-
-OBSERVABLES = ["contacts_per_particle", "sigma2_Uy", "sigma2_Omega"]
-
 
 def run_statistics(spec):
     run, skip = spec.rsplit(":", 1)
@@ -45,9 +44,7 @@ def run_statistics(spec):
         for name in OBSERVABLES:
             time = f["observables"][name]["time"][:]
             value = f["observables"][name]["value"][:]
-            value = value[time >= time[0] + skip - 1e-9]
-            means = np.array([b.mean() for b in np.array_split(value, args.blocks)])
-            stats[name] = {"mean": float(value.mean()), "stderr": float(means.std(ddof=1) / math.sqrt(len(means)))}
+            stats[name] = block_mean_and_stderr(value[time >= time[0] + skip - 1e-9], args.blocks)
         stats["strain_analysed"] = float(f["particles/all/position/time"][-1] - f["particles/all/position/time"][0] - skip)
     summary = json.load(open(os.path.join(run, "summary.json")))
     stats["seconds_per_strain"] = summary["seconds_per_strain"]
