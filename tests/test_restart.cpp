@@ -1,7 +1,8 @@
 // Checkpoint and restart through the CLI: a run killed (SIGKILL) or stopped (SIGTERM) and
 // then continued with --resume gives the same frames as an uninterrupted run — bit for bit
 // with AB4 on one thread, to the tolerance with CVODE; the H5MD layout read back with the
-// HDF5 API; and a resume with a changed config is refused.
+// HDF5 API; a resume with a changed config is refused; and two threads give the one-thread
+// frames bit for bit.
 #include <gtest/gtest.h>
 #include <hdf5.h>
 #include <signal.h>
@@ -11,6 +12,7 @@
 
 #include <chrono>
 #include <cmath>
+#include <cstdlib>
 #include <fstream>
 #include <initializer_list>
 #include <thread>
@@ -55,7 +57,7 @@ void expect_same_datasets(const fs::path& a, const fs::path& b, std::initializer
     const auto x = read_all(a / "trajectory.h5", set);
     const auto y = read_all(b / "trajectory.h5", set);
     ASSERT_EQ(x.size(), y.size()) << set;
-    EXPECT_TRUE(x == y) << set << " differs after resume";
+    EXPECT_TRUE(x == y) << set << " differs between " << a << " and " << b;
   }
 }
 
@@ -163,6 +165,41 @@ TEST_F(Restart, NearContactCgSigkillThenResumeIsBitwiseIdentical) {
   const auto j1 = read_summary(base_ / "nck-whole"), j2 = read_summary(out);
   EXPECT_EQ(j1.at("cg_iterations"), j2.at("cg_iterations"));
   EXPECT_EQ(j2.at("segments").get<int>(), 2);
+}
+
+// The near-contact CG splits its product and, with subdomains, its factorisations and
+// triangular solves over the threads. A run on two threads must give the one-thread run's
+// frames bit for bit: each factor and each sum is fixed by the partition, never by the thread
+// count (near_contact_preconditioner.hpp). Subdomains of 25 split these ~100 particles into
+// several; 0 is the one-factor default. The children run without this suite's
+// OMP_THREAD_LIMIT=1, so that --threads 2 does start two threads.
+TEST(Threads, NearContactCgOnTwoThreadsIsBitwiseIdenticalToOne) {
+  const fs::path base = testing::scratch_directory("threads");
+  const auto run_name = [](int subdomain_size, int threads) {
+    std::string name = "s";  // built by appending: GCC 12 warns (-Wrestrict) on "s" + std::string
+    name += std::to_string(subdomain_size);
+    name += "-t";
+    name += std::to_string(threads);
+    return name;
+  };
+  for (int subdomain_size : {25, 0}) {
+    for (int threads : {1, 2}) {
+      const std::string name = run_name(subdomain_size, threads);
+      auto c = near_contact_config_for(base / name);
+      c["solver"]["subdomain_size"] = subdomain_size;
+      c["run"]["strain"] = 0.3;
+      testing::write_text(base / (name + ".json"), c.dump());
+      std::string command = "env -u OMP_THREAD_LIMIT " LUBDYN_EXECUTABLE " run --quiet --threads ";
+      command += std::to_string(threads) + " " + (base / (name + ".json")).string() + " > /dev/null 2>&1";
+      ASSERT_EQ(std::system(command.c_str()), 0) << command;
+    }
+    const fs::path one = base / run_name(subdomain_size, 1), two = base / run_name(subdomain_size, 2);
+    expect_same_datasets(one, two, {"/particles/all/position/value", "/particles/all/velocity/value",
+                                    "/particles/all/angular_velocity/value"});
+    const auto j1 = read_summary(one), j2 = read_summary(two);
+    EXPECT_EQ(j1.at("cg_iterations"), j2.at("cg_iterations"));
+    EXPECT_EQ(j2.at("threads").get<int>(), 2);
+  }
 }
 
 TEST_F(Restart, SigtermWritesCheckpointAndExitsNonZero) {

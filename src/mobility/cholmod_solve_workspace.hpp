@@ -4,6 +4,7 @@
 // back-end and the near-contact preconditioner (private to src/mobility).
 #include <cholmod.h>
 
+#include <algorithm>
 #include <string>
 
 #include <Eigen/Core>
@@ -18,18 +19,28 @@ class CholmodSolveWorkspace {
   /// CHOLMOD fails.
   void solve(cholmod_factor* factor, const Eigen::VectorXd& b, Eigen::VectorXd& x,
              cholmod_common* common, const char* error_prefix) {
+    x.resize(b.size());
+    if (!solve(factor, b.data(), x.data(), b.size(), common))
+      throw SolveError(std::string(error_prefix) + "cholmod_solve2 failed (status " +
+                       std::to_string(common->status) + ")");
+  }
+
+  /// The same on raw arrays of length n; false (common->status tells why) if CHOLMOD fails.
+  /// Throws nothing, so that it can run inside an OpenMP loop.
+  bool solve(cholmod_factor* factor, const double* b, double* x, Eigen::Index n,
+             cholmod_common* common) noexcept {
     cholmod_dense rhs{};  // zero-copy view of b
-    rhs.nrow = static_cast<size_t>(b.size());
+    rhs.nrow = static_cast<size_t>(n);
     rhs.ncol = 1;
     rhs.nzmax = rhs.nrow;
     rhs.d = rhs.nrow;
-    rhs.x = const_cast<double*>(b.data());
+    rhs.x = const_cast<double*>(b);
     rhs.xtype = CHOLMOD_REAL;
     rhs.dtype = CHOLMOD_DOUBLE;
     if (!cholmod_solve2(CHOLMOD_A, factor, &rhs, nullptr, &solution_, nullptr, &work_y_, &work_e_, common))
-      throw SolveError(std::string(error_prefix) + "cholmod_solve2 failed (status " +
-                       std::to_string(common->status) + ")");
-    x = Eigen::Map<const Eigen::VectorXd>(static_cast<const double*>(solution_->x), b.size());
+      return false;
+    std::copy_n(static_cast<const double*>(solution_->x), n, x);
+    return true;
   }
 
   /// Free the buffers; call before cholmod_finish on the same common.

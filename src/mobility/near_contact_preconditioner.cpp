@@ -9,28 +9,33 @@
 namespace lubdyn::mobility {
 
 NearContactPreconditioner::NearContactPreconditioner(double coupling_gap, int subdomain_size)
-    : coupling_gap_(coupling_gap), subdomain_size_(subdomain_size) {
-  cholmod_start(&common_);
+    : coupling_gap_(coupling_gap), subdomain_size_(subdomain_size) {}
+
+NearContactPreconditioner::~NearContactPreconditioner() { release(); }
+
+NearContactPreconditioner::Subdomain::Subdomain() {
+  cholmod_start(&common);
   // AMD only: METIS, CHOLMOD's other default try, gave no smaller factor here (66 against 68 ms
   // per solve at N = 4000, PERFORMANCE.md) and costs more to run at each re-analysis.
-  common_.nmethods = 1;
-  common_.method[0].ordering = CHOLMOD_AMD;
-  common_.final_ll = 1;
+  common.nmethods = 1;
+  common.method[0].ordering = CHOLMOD_AMD;
+  common.final_ll = 1;
 }
 
-NearContactPreconditioner::~NearContactPreconditioner() {
-  release();
-  workspace_.release(&common_);
-  cholmod_finish(&common_);
+NearContactPreconditioner::Subdomain::~Subdomain() {
+  if (factor) cholmod_free_factor(&factor, &common);
+  if (p) cholmod_free_sparse(&p, &common);
+  workspace.release(&common);
+  cholmod_finish(&common);
 }
 
 void NearContactPreconditioner::release() {
-  if (factor_) cholmod_free_factor(&factor_, &common_);
-  if (p_) cholmod_free_sparse(&p_, &common_);
+  subdomains_.clear();
+  schedule_.clear();
 }
 
 bool NearContactPreconditioner::pattern_is_stale(const ResistanceMatrix& a) const {
-  if (!p_ || pattern_version_ != a.pattern_version()) return true;
+  if (subdomains_.empty() || pattern_version_ != a.pattern_version()) return true;
   const std::size_t pairs = a.pairs().size();
   for (std::size_t k = 0; k < pairs; ++k)
     if (!in_pattern_[k] && a.pair_gap(k) < coupling_gap_) return true;
@@ -41,10 +46,10 @@ void NearContactPreconditioner::build_subdomain_copies(const ResistanceMatrix& a
   const auto pairs = a.pairs();
   const int particles = a.particles();
   const std::vector<int> core = grow_subdomains(particles, pairs, subdomain_size_);
-  const int subdomains = particles > 0 ? *std::max_element(core.begin(), core.end()) + 1 : 0;
+  const int count = particles > 0 ? *std::max_element(core.begin(), core.end()) + 1 : 0;
   // Each subdomain: its core particles plus every particle coupled to one of them, so that
   // every coupled pair lies whole inside at least one subdomain.
-  std::vector<std::vector<int>> members(static_cast<std::size_t>(subdomains));
+  std::vector<std::vector<int>> members(static_cast<std::size_t>(count));
   for (int p = 0; p < particles; ++p) members[static_cast<std::size_t>(core[static_cast<std::size_t>(p)])].push_back(p);
   for (std::size_t k : coupled_) {
     const int ci = core[static_cast<std::size_t>(pairs[k].i)], cj = core[static_cast<std::size_t>(pairs[k].j)];
@@ -52,26 +57,73 @@ void NearContactPreconditioner::build_subdomain_copies(const ResistanceMatrix& a
     members[static_cast<std::size_t>(ci)].push_back(pairs[k].j);
     members[static_cast<std::size_t>(cj)].push_back(pairs[k].i);
   }
+  // Copies numbered subdomain after subdomain, each subdomain's in particle order.
   copy_particle_.clear();
+  subdomains_.clear();
   std::vector<std::vector<std::pair<int, int>>> copies(static_cast<std::size_t>(particles));  // (subdomain, copy)
-  for (int s = 0; s < subdomains; ++s) {
+  for (int s = 0; s < count; ++s) {
     auto& list = members[static_cast<std::size_t>(s)];
     std::sort(list.begin(), list.end());
     list.erase(std::unique(list.begin(), list.end()), list.end());
+    auto& sub = *subdomains_.emplace_back(std::make_unique<Subdomain>());
+    sub.first_copy = static_cast<int>(copy_particle_.size());
+    sub.copies = static_cast<int>(list.size());
     for (int p : list) {
       copies[static_cast<std::size_t>(p)].emplace_back(s, static_cast<int>(copy_particle_.size()));
       copy_particle_.push_back(p);
     }
   }
-  identity_copies_ = copy_particle_.size() == static_cast<std::size_t>(particles);
-  for (std::size_t e = 0; identity_copies_ && e < copy_particle_.size(); ++e)
-    identity_copies_ = copy_particle_[e] == static_cast<int>(e);
-  // The coupled pairs, once per subdomain that holds both particles, as pairs of copies.
-  copy_pairs_.clear();
+  identity_copies_ = count == 1 && copy_particle_.size() == static_cast<std::size_t>(particles);
+  copies_start_.assign(static_cast<std::size_t>(particles) + 1, 0);
+  copies_of_particle_.clear();
+  for (int p = 0; p < particles; ++p) {
+    for (const auto& [s, e] : copies[static_cast<std::size_t>(p)]) copies_of_particle_.push_back(e);
+    copies_start_[static_cast<std::size_t>(p) + 1] = static_cast<int>(copies_of_particle_.size());
+  }
+  // The coupled pairs, once per subdomain that holds both particles, as pairs of local copies.
   for (std::size_t k : coupled_)
     for (const auto& [si, ei] : copies[static_cast<std::size_t>(pairs[k].i)])
       for (const auto& [sj, ej] : copies[static_cast<std::size_t>(pairs[k].j)])
-        if (si == sj) copy_pairs_.push_back({std::min(ei, ej), std::max(ei, ej), k, ei > ej});
+        if (si == sj) {
+          auto& sub = *subdomains_[static_cast<std::size_t>(si)];
+          const int li = ei - sub.first_copy, lj = ej - sub.first_copy;
+          sub.pairs.push_back({std::min(li, lj), std::max(li, lj), k, li > lj});
+        }
+  // Largest first, so that the dynamic schedule ends with the small ones.
+  schedule_.resize(subdomains_.size());
+  for (std::size_t s = 0; s < schedule_.size(); ++s) schedule_[s] = static_cast<int>(s);
+  std::stable_sort(schedule_.begin(), schedule_.end(), [this](int x, int y) {
+    return subdomains_[static_cast<std::size_t>(x)]->copies > subdomains_[static_cast<std::size_t>(y)]->copies;
+  });
+}
+
+bool NearContactPreconditioner::Subdomain::analyse() {
+  // Rows of column block e: the diagonal block, then the partner copies f > e in order.
+  std::vector<std::vector<int>> partners(static_cast<std::size_t>(copies));
+  for (const auto& cp : pairs) partners[static_cast<std::size_t>(cp.low)].push_back(cp.high);
+  for (auto& list : partners) std::sort(list.begin(), list.end());
+  for (auto& cp : pairs) {
+    const auto& list = partners[static_cast<std::size_t>(cp.low)];
+    cp.slot = static_cast<int>(std::lower_bound(list.begin(), list.end(), cp.high) - list.begin());
+  }
+
+  const std::size_t n = 6 * static_cast<std::size_t>(copies);
+  const std::size_t nnz = 21 * static_cast<std::size_t>(copies) + 36 * pairs.size();
+  p = cholmod_allocate_sparse(n, n, nnz, /*sorted=*/1, /*packed=*/1, /*stype=*/-1, CHOLMOD_REAL, &common);
+  if (!p) return false;
+  int* colp = static_cast<int*>(p->p);
+  int* rows = static_cast<int*>(p->i);
+  int position = 0;
+  for (int block = 0; block < copies; ++block)
+    for (int c = 0; c < 6; ++c) {
+      colp[6 * block + c] = position;
+      for (int r = c; r < 6; ++r) rows[position++] = 6 * block + r;
+      for (int j : partners[static_cast<std::size_t>(block)])
+        for (int r = 0; r < 6; ++r) rows[position++] = 6 * j + r;
+    }
+  colp[n] = position;
+  factor = cholmod_analyze(p, &common);
+  return factor != nullptr;
 }
 
 void NearContactPreconditioner::build_pattern(const ResistanceMatrix& a) {
@@ -86,47 +138,33 @@ void NearContactPreconditioner::build_pattern(const ResistanceMatrix& a) {
     }
   build_subdomain_copies(a);
 
-  // Rows of column block e: the diagonal block, then the partner copies f > e in order.
-  const int blocks = static_cast<int>(copy_particle_.size());
-  std::vector<std::vector<int>> partners(static_cast<std::size_t>(blocks));
-  for (const auto& cp : copy_pairs_) partners[static_cast<std::size_t>(cp.low)].push_back(cp.high);
-  for (auto& list : partners) std::sort(list.begin(), list.end());
-  for (auto& cp : copy_pairs_) {
-    const auto& list = partners[static_cast<std::size_t>(cp.low)];
-    cp.slot = static_cast<int>(std::lower_bound(list.begin(), list.end(), cp.high) - list.begin());
-  }
-
-  const std::size_t n = 6 * static_cast<std::size_t>(blocks);
-  const std::size_t nnz = 21 * static_cast<std::size_t>(blocks) + 36 * copy_pairs_.size();
-  p_ = cholmod_allocate_sparse(n, n, nnz, /*sorted=*/1, /*packed=*/1, /*stype=*/-1, CHOLMOD_REAL, &common_);
-  if (!p_) throw SolveError("near-contact preconditioner: out of memory");
-  int* colp = static_cast<int*>(p_->p);
-  int* rows = static_cast<int*>(p_->i);
-  int position = 0;
-  for (int block = 0; block < blocks; ++block)
-    for (int c = 0; c < 6; ++c) {
-      colp[6 * block + c] = position;
-      for (int r = c; r < 6; ++r) rows[position++] = 6 * block + r;
-      for (int j : partners[static_cast<std::size_t>(block)])
-        for (int r = 0; r < 6; ++r) rows[position++] = 6 * j + r;
+  const int count = static_cast<int>(schedule_.size());
+  int failed = -1;
+#pragma omp parallel for schedule(dynamic, 1)
+  for (int q = 0; q < count; ++q) {
+    const int s = schedule_[static_cast<std::size_t>(q)];
+    if (!subdomains_[static_cast<std::size_t>(s)]->analyse()) {
+#pragma omp critical(near_contact_failure)
+      failed = std::max(failed, s);
     }
-  colp[n] = position;
-
-  factor_ = cholmod_analyze(p_, &common_);
-  if (!factor_) throw SolveError("near-contact preconditioner: cholmod_analyze failed (status " +
-                                 std::to_string(common_.status) + ")");
+  }
+  if (failed >= 0) {
+    const int status = subdomains_[static_cast<std::size_t>(failed)]->common.status;
+    release();
+    throw SolveError("near-contact preconditioner: cholmod_analyze failed (status " + std::to_string(status) + ")");
+  }
   pattern_version_ = a.pattern_version();
 }
 
-void NearContactPreconditioner::fill_values(const ResistanceMatrix& a) {
-  const int* colp = static_cast<const int*>(p_->p);
-  double* values = static_cast<double*>(p_->x);
-  for (std::size_t e = 0; e < copy_particle_.size(); ++e) {
-    const Mat6 d = a.diagonal_block(copy_particle_[e]);
+void NearContactPreconditioner::Subdomain::fill_values(const ResistanceMatrix& a, const int* copy_particle) {
+  const int* colp = static_cast<const int*>(p->p);
+  double* values = static_cast<double*>(p->x);
+  for (int e = 0; e < copies; ++e) {
+    const Mat6 d = a.diagonal_block(copy_particle[first_copy + e]);
     for (int c = 0; c < 6; ++c)
       for (int r = c; r < 6; ++r) values[colp[6 * e + c] + (r - c)] = d(r, c);
   }
-  for (const auto& cp : copy_pairs_) {
+  for (const auto& cp : pairs) {
     // lower_pair_block: rows of particle j, columns of particle i (i < j); the copy of i may
     // come after the copy of j, and then the block enters transposed.
     const Mat6 lower = a.lower_pair_block(cp.pair);
@@ -138,28 +176,73 @@ void NearContactPreconditioner::fill_values(const ResistanceMatrix& a) {
   }
 }
 
+bool NearContactPreconditioner::Subdomain::factorize() {
+  return cholmod_factorize(p, factor, &common) && common.status != CHOLMOD_NOT_POSDEF;
+}
+
 void NearContactPreconditioner::update(const ResistanceMatrix& a) {
   if (pattern_is_stale(a)) build_pattern(a);
-  fill_values(a);
-  if (!cholmod_factorize(p_, factor_, &common_) || common_.status == CHOLMOD_NOT_POSDEF)
+  const int count = static_cast<int>(schedule_.size());
+  int failed = -1;
+#pragma omp parallel for schedule(dynamic, 1)
+  for (int q = 0; q < count; ++q) {
+    const int s = schedule_[static_cast<std::size_t>(q)];
+    Subdomain& sub = *subdomains_[static_cast<std::size_t>(s)];
+    sub.fill_values(a, copy_particle_.data());
+    if (!sub.factorize()) {
+#pragma omp critical(near_contact_failure)
+      failed = std::max(failed, s);
+    }
+  }
+  if (failed >= 0) {
+    const Subdomain& sub = *subdomains_[static_cast<std::size_t>(failed)];
+    const std::size_t column = sub.factor->minor;
     throw SolveError("near-contact preconditioner is not positive definite (column " +
-                     std::to_string(factor_->minor) + ")");
+                     std::to_string(column + 6 * static_cast<std::size_t>(sub.first_copy)) + ")");
+  }
 }
 
 void NearContactPreconditioner::apply(const Eigen::VectorXd& r, Eigen::VectorXd& z) {
-  if (identity_copies_) {  // one subdomain (or no overlap, in particle order): P's blocks are the particles
-    workspace_.solve(factor_, r, z, &common_, "near-contact preconditioner: ");
+  if (identity_copies_) {  // one subdomain: P's blocks are the particles
+    Subdomain& sub = *subdomains_.front();
+    sub.workspace.solve(sub.factor, r, z, &sub.common, "near-contact preconditioner: ");
     return;
   }
-  // Additive Schwarz: z = Σ_s R_sᵀ P_s⁻¹ R_s r, all subdomains in one block-diagonal solve.
-  const std::size_t copies = copy_particle_.size();
-  copy_rhs_.resize(static_cast<Eigen::Index>(6 * copies));
-  for (std::size_t e = 0; e < copies; ++e)
-    copy_rhs_.segment<6>(static_cast<Eigen::Index>(6 * e)) = r.segment<6>(6 * copy_particle_[e]);
-  workspace_.solve(factor_, copy_rhs_, copy_solution_, &common_, "near-contact preconditioner: ");
-  z.setZero(r.size());
-  for (std::size_t e = 0; e < copies; ++e)
-    z.segment<6>(6 * copy_particle_[e]) += copy_solution_.segment<6>(static_cast<Eigen::Index>(6 * e));
+  // Additive Schwarz: z = Σ_s R_sᵀ P_s⁻¹ R_s r, the subdomains in parallel.
+  const int copies = static_cast<int>(copy_particle_.size());
+  copy_rhs_.resize(6 * copies);
+  copy_solution_.resize(6 * copies);
+  const int count = static_cast<int>(schedule_.size());
+  const int particles = static_cast<int>(copies_start_.size()) - 1;
+  z.resize(r.size());
+  int failed = -1;
+#pragma omp parallel
+  {
+#pragma omp for schedule(static)
+    for (int e = 0; e < copies; ++e) copy_rhs_.segment<6>(6 * e) = r.segment<6>(6 * copy_particle_[static_cast<std::size_t>(e)]);
+#pragma omp for schedule(dynamic, 1)
+    for (int q = 0; q < count; ++q) {
+      const int s = schedule_[static_cast<std::size_t>(q)];
+      Subdomain& sub = *subdomains_[static_cast<std::size_t>(s)];
+      const Eigen::Index offset = 6 * static_cast<Eigen::Index>(sub.first_copy);
+      if (!sub.workspace.solve(sub.factor, copy_rhs_.data() + offset, copy_solution_.data() + offset,
+                               6 * static_cast<Eigen::Index>(sub.copies), &sub.common)) {
+#pragma omp critical(near_contact_failure)
+        failed = std::max(failed, s);
+      }
+    }
+    // Each particle sums its copies in ascending copy order: the same sum whatever the threads.
+#pragma omp for schedule(static)
+    for (int p = 0; p < particles; ++p) {
+      Vec6 sum = Vec6::Zero();
+      for (int k = copies_start_[static_cast<std::size_t>(p)]; k < copies_start_[static_cast<std::size_t>(p) + 1]; ++k)
+        sum += copy_solution_.segment<6>(6 * copies_of_particle_[static_cast<std::size_t>(k)]);
+      z.segment<6>(6 * p) = sum;
+    }
+  }
+  if (failed >= 0)
+    throw SolveError("near-contact preconditioner: cholmod_solve2 failed (status " +
+                     std::to_string(subdomains_[static_cast<std::size_t>(failed)]->common.status) + ")");
 }
 
 }  // namespace lubdyn::mobility

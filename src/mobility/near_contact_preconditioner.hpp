@@ -16,6 +16,11 @@
 // of the block-diagonal diag(P_s) grows linearly with N, and the sum is SPD (each term is PSD
 // and the cores cover every particle). CG pays with more iterations (no coarse space).
 //
+// Each P_s has its own CHOLMOD factor (and cholmod_common), so that the factorisations and the
+// triangular solves of the subdomains run in parallel over the OpenMP threads. The answer does
+// not depend on the thread count: every factor, and the order in which the copies of a particle
+// are summed, is fixed by the partition alone.
+//
 // The symbolic analysis (AMD) is redone only when a pair outside P's pattern closes below
 // coupling_gap or the neighbour pattern of A changes; the pattern keeps pairs up to
 // 2 × coupling_gap (hysteresis), their blocks entering with their current values. The CG
@@ -23,6 +28,7 @@
 #include <cholmod.h>
 
 #include <cstdint>
+#include <memory>
 #include <vector>
 
 #include <Eigen/Core>
@@ -45,35 +51,54 @@ class NearContactPreconditioner {
   /// P's pattern has closed below the coupling gap. Otherwise an older factor of P is still
   /// an SPD preconditioner for A, only a less exact one.
   bool pattern_is_stale(const ResistanceMatrix& a) const;
-  /// Drop the pattern and the factor: the next update() starts from scratch.
+  /// Drop the pattern and the factors: the next update() starts from scratch.
   void reset() { release(); }
   /// z = P⁻¹ r.
   void apply(const Eigen::VectorXd& r, Eigen::VectorXd& z);
+  /// Number of subdomains (1 with subdomain_size 0) of the current pattern; 0 before update().
+  int subdomains() const { return static_cast<int>(subdomains_.size()); }
 
  private:
-  void build_pattern(const ResistanceMatrix& a);
-  void build_subdomain_copies(const ResistanceMatrix& a);
-  void fill_values(const ResistanceMatrix& a);
-  void release();
-
-  double coupling_gap_;
-  int subdomain_size_;                 // 0: one subdomain
-  // A coupled pair of A inside one subdomain, as the block (high, low) of diag(P_s).
+  // A coupled pair of A inside one subdomain, as the block (high, low) of P_s, in copy indices
+  // local to the subdomain.
   struct CopyPair {
-    int low, high;           // copy indices, low < high
+    int low, high;           // low < high
     std::size_t pair;        // pair index of A
     bool transposed;         // the copy of particle i is `high`
     int slot = 0;            // rank of `high` among column block low's partners
   };
-  cholmod_common common_{};
-  cholmod_sparse* p_ = nullptr;        // lower triangle of P (stype = −1)
-  cholmod_factor* factor_ = nullptr;
-  CholmodSolveWorkspace workspace_;
+  // One extended subdomain: its blocks are the copies [first_copy, first_copy + copies) of
+  // the concatenated copy vector; P_s, its factor and the CHOLMOD state that owns them.
+  struct Subdomain {
+    Subdomain();
+    ~Subdomain();
+    Subdomain(const Subdomain&) = delete;
+    Subdomain& operator=(const Subdomain&) = delete;
+    bool analyse();                 // P_s's pattern from `pairs`, then cholmod_analyze; false: out of memory
+    void fill_values(const ResistanceMatrix& a, const int* copy_particle);
+    bool factorize();               // false: P_s is not positive definite
+    int first_copy = 0, copies = 0;
+    std::vector<CopyPair> pairs;
+    cholmod_common common{};
+    cholmod_sparse* p = nullptr;    // lower triangle of P_s (stype = −1)
+    cholmod_factor* factor = nullptr;
+    CholmodSolveWorkspace workspace;
+  };
+
+  void build_pattern(const ResistanceMatrix& a);
+  void build_subdomain_copies(const ResistanceMatrix& a);
+  void release();
+
+  double coupling_gap_;
+  int subdomain_size_;                 // 0: one subdomain
+  std::vector<std::unique_ptr<Subdomain>> subdomains_;
+  std::vector<int> schedule_;          // subdomain indices, largest first (dynamic schedule)
   std::vector<std::size_t> coupled_;   // pair indices of A in P's pattern
   std::vector<char> in_pattern_;       // per pair of A
-  std::vector<int> copy_particle_;     // per block of diag(P_s): its particle
+  std::vector<int> copy_particle_;     // per copy (block of some P_s): its particle
+  std::vector<int> copies_start_;      // CSR over particles: its copies, ascending
+  std::vector<int> copies_of_particle_;
   bool identity_copies_ = true;        // copy e is particle e (no gather/scatter needed)
-  std::vector<CopyPair> copy_pairs_;
   Eigen::VectorXd copy_rhs_, copy_solution_;
   std::int64_t pattern_version_ = -1;
 };
