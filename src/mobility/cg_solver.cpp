@@ -90,24 +90,6 @@ class CgSolver final : public MobilitySolver {
   Eigen::ConjugateGradient<SparseMatrix, Eigen::Lower | Eigen::Upper, BlockJacobiPreconditioner> cg_;
 };
 
-/// y = A x for the resistance matrix, which stores both triangles: column j of A is also its
-/// row j, so y_j is the dot product of column j with x — independent per j, hence split over
-/// the OpenMP threads without write conflicts (Eigen's column-major product scatters instead).
-void symmetric_product(const SparseMatrix& a, const Eigen::VectorXd& x, Eigen::VectorXd& y) {
-  const int n = static_cast<int>(a.cols());
-  const int* outer = a.outerIndexPtr();
-  const int* inner = a.innerIndexPtr();
-  const double* values = a.valuePtr();
-  const double* xv = x.data();
-  double* yv = y.data();
-#pragma omp parallel for schedule(static)
-  for (int j = 0; j < n; ++j) {
-    double sum = 0.0;
-    for (int k = outer[j]; k < outer[j + 1]; ++k) sum += values[k] * xv[inner[k]];
-    yv[j] = sum;
-  }
-}
-
 class NearContactCgSolver final : public MobilitySolver {
  public:
   NearContactCgSolver(double tolerance, int max_iterations, double coupling_gap, int subdomain_size)
@@ -120,7 +102,6 @@ class NearContactCgSolver final : public MobilitySolver {
 
   SolveStats solve(const ResistanceMatrix& a, const Eigen::VectorXd& b,
                    Eigen::VectorXd& x) override {
-    const SparseMatrix& m = a.matrix();
     // Refactor P only when it no longer fits A's pattern or when the iteration count has grown
     // past twice (+4) its value right after the last refactorisation: between steps A changes
     // little, and a factor of P from a few steps back still preconditions it well.
@@ -134,7 +115,7 @@ class NearContactCgSolver final : public MobilitySolver {
     }
     residual_.resize(b.size());
     product_.resize(b.size());
-    symmetric_product(m, x, product_);
+    a.multiply(x, product_);
     residual_ = b - product_;
     const double threshold = tolerance_ * b_norm;
     double r_norm = residual_.norm();
@@ -144,7 +125,7 @@ class NearContactCgSolver final : public MobilitySolver {
       direction_ = z_;
       double rz = residual_.dot(z_);
       while (iteration < max_iterations_) {
-        symmetric_product(m, direction_, product_);
+        a.multiply(direction_, product_);
         const double alpha = rz / direction_.dot(product_);
         x.noalias() += alpha * direction_;
         residual_.noalias() -= alpha * product_;

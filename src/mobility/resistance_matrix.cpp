@@ -37,6 +37,13 @@ void ResistanceMatrix::set_pattern(int particles, std::span<const geometry::Neig
     }
   }
   outer[dim] = position;
+  block_rows_start_.assign(static_cast<std::size_t>(particles) + 1, 0);
+  block_rows_.clear();
+  for (int column_block = 0; column_block < particles; ++column_block) {
+    const auto& rows = rows_of_column[column_block];
+    block_rows_.insert(block_rows_.end(), rows.begin(), rows.end());
+    block_rows_start_[static_cast<std::size_t>(column_block) + 1] = static_cast<int>(block_rows_.size());
+  }
 
   auto offset_in_column = [&](int row_block, int column_block) {
     const auto& rows = rows_of_column[column_block];
@@ -52,6 +59,27 @@ void ResistanceMatrix::set_pattern(int particles, std::span<const geometry::Neig
     pair_offset_ji_[k] = offset_in_column(pairs_[k].j, pairs_[k].i);
   }
   ++pattern_version_;
+}
+
+void ResistanceMatrix::multiply(const Eigen::VectorXd& x, Eigen::VectorXd& y) const {
+  const int* outer = matrix_.outerIndexPtr();
+  const double* values = matrix_.valuePtr();
+  const double* xv = x.data();
+  double* yv = y.data();
+#pragma omp parallel for schedule(static)
+  for (int column_block = 0; column_block < particles_; ++column_block) {
+    const int first = block_rows_start_[static_cast<std::size_t>(column_block)];
+    const int blocks = block_rows_start_[static_cast<std::size_t>(column_block) + 1] - first;
+    const double* column[6];
+    for (int c = 0; c < 6; ++c) column[c] = values + outer[6 * column_block + c];
+    double sum[6] = {0.0, 0.0, 0.0, 0.0, 0.0, 0.0};
+    for (int b = 0; b < blocks; ++b) {
+      const double* xb = xv + 6 * block_rows_[static_cast<std::size_t>(first + b)];
+      for (int c = 0; c < 6; ++c)
+        for (int r = 0; r < 6; ++r) sum[c] += column[c][6 * b + r] * xb[r];
+    }
+    for (int c = 0; c < 6; ++c) yv[6 * column_block + c] = sum[c];
+  }
 }
 
 void ResistanceMatrix::reset_to_drag() {

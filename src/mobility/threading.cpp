@@ -13,6 +13,9 @@ void set_solver_threads(int threads) {
   // no gain from BLAS threads alone; PERFORMANCE.md).
   openblas_set_num_threads(1);
   omp_set_num_threads(threads);
+  // No nested teams: CHOLMOD's OpenMP loops, called from the subdomain loop's threads
+  // (near_contact_preconditioner.cpp), run on the calling thread.
+  omp_set_max_active_levels(1);
 }
 
 }  // namespace lubdyn::mobility

@@ -46,6 +46,12 @@ class ResistanceMatrix {
   Mat6 lower_pair_block(std::size_t pair_index) const;
 
   const SparseMatrix& matrix() const { return matrix_; }
+  /// y = A x (y sized by the caller), split over the OpenMP threads. A is symmetric, so the
+  /// six rows of particle J are the dot products of its block column with x: each thread
+  /// writes its own rows, and each sum runs in the order of the stored entries whatever the
+  /// thread count. The block structure replaces the per-entry row indices (a third less
+  /// memory traffic) and lets the six columns accumulate side by side.
+  void multiply(const Eigen::VectorXd& x, Eigen::VectorXd& y) const;
   int particles() const { return particles_; }
   /// Incremented whenever the pattern changes; solvers redo their symbolic analysis then.
   std::int64_t pattern_version() const { return pattern_version_; }
@@ -58,6 +64,8 @@ class ResistanceMatrix {
 
   SparseMatrix matrix_;
   int particles_ = 0;
+  std::vector<int> block_rows_start_;    // CSR over block columns: their row blocks, ascending
+  std::vector<int> block_rows_;
   std::vector<int> diagonal_offset_;     // per particle
   std::vector<int> pair_offset_ij_;      // block (i, j) in column block j
   std::vector<int> pair_offset_ji_;      // block (j, i) in column block i
