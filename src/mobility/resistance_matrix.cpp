@@ -70,15 +70,18 @@ void ResistanceMatrix::multiply(const Eigen::VectorXd& x, Eigen::VectorXd& y) co
   for (int column_block = 0; column_block < particles_; ++column_block) {
     const int first = block_rows_start_[static_cast<std::size_t>(column_block)];
     const int blocks = block_rows_start_[static_cast<std::size_t>(column_block) + 1] - first;
-    const double* column[6];
-    for (int c = 0; c < 6; ++c) column[c] = values + outer[6 * column_block + c];
-    double sum[6] = {0.0, 0.0, 0.0, 0.0, 0.0, 0.0};
-    for (int b = 0; b < blocks; ++b) {
-      const double* xb = xv + 6 * block_rows_[static_cast<std::size_t>(first + b)];
-      for (int c = 0; c < 6; ++c)
-        for (int r = 0; r < 6; ++r) sum[c] += column[c][6 * b + r] * xb[r];
+    const int* rows = block_rows_.data() + first;
+    for (int c = 0; c < 6; ++c) {
+      // One pass along the stored column; six partial sums, one per row within a block, so
+      // that the additions do not wait on each other; summed in a fixed order at the end.
+      const double* column = values + outer[6 * column_block + c];
+      double partial[6] = {0.0, 0.0, 0.0, 0.0, 0.0, 0.0};
+      for (int b = 0; b < blocks; ++b) {
+        const double* xb = xv + 6 * rows[b];
+        for (int r = 0; r < 6; ++r) partial[r] += column[6 * b + r] * xb[r];
+      }
+      yv[6 * column_block + c] = ((partial[0] + partial[1]) + (partial[2] + partial[3])) + (partial[4] + partial[5]);
     }
-    for (int c = 0; c < 6; ++c) yv[6 * column_block + c] = sum[c];
   }
 }
 

@@ -48,9 +48,9 @@ class ResistanceMatrix {
   const SparseMatrix& matrix() const { return matrix_; }
   /// y = A x (y sized by the caller), split over the OpenMP threads. A is symmetric, so the
   /// six rows of particle J are the dot products of its block column with x: each thread
-  /// writes its own rows, and each sum runs in the order of the stored entries whatever the
-  /// thread count. The block structure replaces the per-entry row indices (a third less
-  /// memory traffic) and lets the six columns accumulate side by side.
+  /// writes its own rows, and each sum runs in one fixed order whatever the thread count.
+  /// The block structure replaces the per-entry row indices (a third less memory traffic)
+  /// and gives each dot product six independent partial sums.
   void multiply(const Eigen::VectorXd& x, Eigen::VectorXd& y) const;
   int particles() const { return particles_; }
   /// Incremented whenever the pattern changes; solvers redo their symbolic analysis then.
