@@ -95,6 +95,13 @@ void ResistanceMatrix::reset_to_drag() {
       values[outer[6 * p + c] + diagonal_offset_[p] + c] = (c < 3) ? 1.0 : 4.0 / 3.0;
 }
 
+void ResistanceMatrix::reset_block_column_to_drag(int p) {
+  const int* outer = matrix_.outerIndexPtr();
+  double* values = matrix_.valuePtr();
+  std::fill(values + outer[6 * p], values + outer[6 * p + 6], 0.0);
+  for (int c = 0; c < 6; ++c) values[outer[6 * p + c] + diagonal_offset_[p] + c] = (c < 3) ? 1.0 : 4.0 / 3.0;
+}
+
 void ResistanceMatrix::add_block(int column_block, int block_offset, const Mat6& block) {
   const int* outer = matrix_.outerIndexPtr();
   double* values = matrix_.valuePtr();

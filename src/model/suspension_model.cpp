@@ -1,5 +1,7 @@
 #include "lubdyn/model/suspension_model.hpp"
 
+#include <omp.h>
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -38,7 +40,59 @@ void SuspensionModel::ensure_neighbour_list(double strain, const double* x) {
   const std::span<const double> positions(x, state_size());
   if (!neighbours_.needs_rebuild(positions, strain)) return;
   neighbours_.build(box_, positions, strain);
-  resistance_.set_pattern(particles_, neighbours_.pairs());
+  set_resistance_pattern();
+}
+
+void SuspensionModel::set_resistance_pattern() {
+  const auto& pairs = neighbours_.pairs();
+  resistance_.set_pattern(particles_, pairs);
+  // Each particle's pairs in ascending pair index: the order a pair-by-pair loop visits them.
+  particle_pairs_start_.assign(static_cast<std::size_t>(particles_) + 1, 0);
+  for (const auto& pr : pairs) {
+    ++particle_pairs_start_[static_cast<std::size_t>(pr.i) + 1];
+    ++particle_pairs_start_[static_cast<std::size_t>(pr.j) + 1];
+  }
+  for (std::size_t p = 0; p < static_cast<std::size_t>(particles_); ++p)
+    particle_pairs_start_[p + 1] += particle_pairs_start_[p];
+  particle_pairs_.resize(2 * pairs.size());
+  std::vector<int> fill(particle_pairs_start_.begin(), particle_pairs_start_.end() - 1);
+  for (std::size_t k = 0; k < pairs.size(); ++k) {
+    particle_pairs_[static_cast<std::size_t>(fill[static_cast<std::size_t>(pairs[k].i)]++)] = k;
+    particle_pairs_[static_cast<std::size_t>(fill[static_cast<std::size_t>(pairs[k].j)]++)] = k;
+  }
+}
+
+template <class Sink>
+double SuspensionModel::visit_pair_terms(std::size_t k, double strain, const double* x, Sink& sink) const {
+  const auto& law = parameters_.contact;
+  const int i = neighbours_.pairs()[k].i, j = neighbours_.pairs()[k].j;
+  const PairGeometry g = pair_geometry(i, j, x, strain);
+  if (!(g.gap > -2.0)) return g.gap;  // coincident: the caller stops the assembly
+  if (g.gap <= parameters_.lubrication_cutoff) {
+    const double h = gap_guard_.effective_gap(g.gap);
+    const physics::LubricationBlocks blocks = physics::lubrication_resistance(g.normal, h);
+    sink.lubrication(blocks, physics::lubrication_strain_forces(g.normal, h, geometry::imposed_strain_rate()), h,
+                     gap_guard_.floored(g.gap));
+  }
+  if (law.in_contact(g.gap)) {
+    // Hertz (2.6): −k_n(2ε−h)^{3/2} n on α, the opposite on β.
+    sink.normal_force(law.hertz_normal_force_on_alpha(g.normal, g.gap));
+    const auto it = contacts_.find(geometry::pair_key(i, j));
+    if (it != contacts_.end()) {
+      // Friction (2.10): +k_t ξ on α, −k_t ξ on β, torque n × k_t ξ on both.
+      const Vec3 friction = law.tangential_stiffness * it->second.spring;
+      sink.spring_force(friction, g.normal.cross(friction));
+    }
+  }
+  return g.gap;
+}
+
+void SuspensionModel::PairScan::see(std::size_t k, double gap) {
+  if (!(gap > -2.0)) coincident = std::min(coincident, k);
+  if (gap < smallest_gap || (gap == smallest_gap && k < smallest_pair)) {
+    smallest_gap = gap;
+    smallest_pair = k;
+  }
 }
 
 void SuspensionModel::assemble(double strain, const double* x) {
@@ -48,51 +102,97 @@ void SuspensionModel::assemble(double strain, const double* x) {
                                " at strain " + std::to_string(strain),
                            {static_cast<int>(k / 3)});
   ensure_neighbour_list(strain, x);
-
-  const auto& law = parameters_.contact;
-  const Mat3 rate_of_strain = geometry::imposed_strain_rate();
-  resistance_.reset_to_drag();
-  rhs_.setZero();
-  min_gap_ = std::numeric_limits<double>::infinity();
-
   const auto& pairs = neighbours_.pairs();
-  for (std::size_t k = 0; k < pairs.size(); ++k) {
-    const int i = pairs[k].i, j = pairs[k].j;
-    const PairGeometry g = pair_geometry(i, j, x, strain);
-    if (!(g.gap > -2.0))
-      throw NumericalFault("particles " + std::to_string(i) + " and " + std::to_string(j) +
-                               " coincide at strain " + std::to_string(strain),
-                           {i, j});
-    if (g.gap < min_gap_) {
-      min_gap_ = g.gap;
-      min_gap_pair_ = {i, j};
-    }
-    if (g.gap <= parameters_.lubrication_cutoff) {
-      if (gap_guard_.floored(g.gap)) ++counters_.gap_floor_uses;
-      const double h = gap_guard_.effective_gap(g.gap);
-      const physics::LubricationBlocks blocks = physics::lubrication_resistance(g.normal, h);
-      resistance_.add_pair(k, blocks.aa, blocks.ab, blocks.ba, blocks.bb, h);
-      const auto strain_forces = physics::lubrication_strain_forces(g.normal, h, rate_of_strain);
-      rhs_.segment<6>(6 * i) += strain_forces.head<6>();
-      rhs_.segment<6>(6 * j) += strain_forces.tail<6>();
-    }
-    if (law.in_contact(g.gap)) {
-      // Hertz (2.6): −k_n(2ε−h)^{3/2} n on α, the opposite on β.
-      const Vec3 normal_force = law.hertz_normal_force_on_alpha(g.normal, g.gap);
-      rhs_.segment<3>(6 * i) += normal_force;
-      rhs_.segment<3>(6 * j) -= normal_force;
-      const auto it = contacts_.find(geometry::pair_key(i, j));
-      if (it != contacts_.end()) {
-        // Friction (2.10): +k_t ξ on α, −k_t ξ on β, torque n × k_t ξ on both.
-        const Vec3 friction = law.tangential_stiffness * it->second.spring;
-        const Vec3 torque = g.normal.cross(friction);
-        rhs_.segment<3>(6 * i) += friction;
-        rhs_.segment<3>(6 * j) -= friction;
-        rhs_.segment<3>(6 * i + 3) += torque;
-        rhs_.segment<3>(6 * j + 3) += torque;
+  PairScan total;
+  if (omp_get_max_threads() <= 1 || particles_ < 256) {
+    // Pair by pair: each pair evaluated once, its terms added to both particles (MODEL.md §2–4).
+    struct BothParticles {
+      mobility::ResistanceMatrix& a;
+      Eigen::VectorXd& rhs;
+      PairScan& scan;
+      std::size_t k;
+      int i, j;
+      void lubrication(const physics::LubricationBlocks& b, const Eigen::Matrix<double, 12, 1>& f, double h, bool floored) {
+        a.add_pair(k, b.aa, b.ab, b.ba, b.bb, h);
+        rhs.segment<6>(6 * i) += f.head<6>();
+        rhs.segment<6>(6 * j) += f.tail<6>();
+        if (floored) ++scan.floored;
       }
+      void normal_force(const Vec3& f) {
+        rhs.segment<3>(6 * i) += f;
+        rhs.segment<3>(6 * j) -= f;
+      }
+      void spring_force(const Vec3& f, const Vec3& torque) {
+        rhs.segment<3>(6 * i) += f;
+        rhs.segment<3>(6 * j) -= f;
+        rhs.segment<3>(6 * i + 3) += torque;
+        rhs.segment<3>(6 * j + 3) += torque;
+      }
+    };
+    resistance_.reset_to_drag();
+    rhs_.setZero();
+    for (std::size_t k = 0; k < pairs.size() && total.coincident >= pairs.size(); ++k) {
+      BothParticles sink{resistance_, rhs_, total, k, pairs[k].i, pairs[k].j};
+      total.see(k, visit_pair_terms(k, strain, x, sink));
+    }
+  } else {
+    // Particle by particle, split over the threads: each particle writes only its own block
+    // column of A and its own force, so nothing races, and it takes its pairs in ascending
+    // pair order, as the loop above does: the same sums, bit for bit, whatever the thread
+    // count (tests/test_restart.cpp, Threads). Each pair is evaluated by both its particles.
+    struct OneParticle {
+      mobility::ResistanceMatrix& a;
+      Vec6& force;
+      PairScan& scan;
+      std::size_t k;
+      int p;
+      bool alpha;  // p is the pair's α; the pair's gap and the counters go with α
+      void lubrication(const physics::LubricationBlocks& b, const Eigen::Matrix<double, 12, 1>& f, double h, bool floored) {
+        a.add_diagonal(p, alpha ? b.aa : b.bb);
+        a.add_pair_block_in_column(k, p, alpha ? b.ba : b.ab);
+        if (alpha) force += f.head<6>(); else force += f.tail<6>();
+        if (alpha) {
+          a.set_pair_gap(k, h);
+          if (floored) ++scan.floored;
+        }
+      }
+      void normal_force(const Vec3& f) {
+        if (alpha) force.head<3>() += f; else force.head<3>() -= f;
+      }
+      void spring_force(const Vec3& f, const Vec3& torque) {
+        if (alpha) force.head<3>() += f; else force.head<3>() -= f;
+        force.tail<3>() += torque;
+      }
+    };
+#pragma omp parallel
+    {
+      PairScan scan;
+#pragma omp for schedule(static) nowait
+      for (int p = 0; p < particles_; ++p) {
+        resistance_.reset_block_column_to_drag(p);
+        Vec6 force = Vec6::Zero();
+        for (int q = particle_pairs_start_[static_cast<std::size_t>(p)]; q < particle_pairs_start_[static_cast<std::size_t>(p) + 1]; ++q) {
+          const std::size_t k = particle_pairs_[static_cast<std::size_t>(q)];
+          OneParticle sink{resistance_, force, scan, k, p, pairs[k].i == p};
+          if (sink.alpha) resistance_.set_pair_gap(k, std::numeric_limits<double>::infinity());
+          const double gap = visit_pair_terms(k, strain, x, sink);
+          if (sink.alpha || !(gap > -2.0)) scan.see(k, gap);
+        }
+        rhs_.segment<6>(6 * p) = force;
+      }
+#pragma omp critical(lubdyn_assembly_scan)
+      total.merge(scan);
     }
   }
+  if (total.coincident < pairs.size()) {
+    const int i = pairs[total.coincident].i, j = pairs[total.coincident].j;
+    throw NumericalFault("particles " + std::to_string(i) + " and " + std::to_string(j) +
+                             " coincide at strain " + std::to_string(strain),
+                         {i, j});
+  }
+  counters_.gap_floor_uses += total.floored;
+  min_gap_ = total.smallest_gap;
+  if (total.smallest_pair < pairs.size()) min_gap_pair_ = {pairs[total.smallest_pair].i, pairs[total.smallest_pair].j};
 }
 
 void SuspensionModel::solve_mobility(double strain) {
@@ -350,7 +450,7 @@ void SuspensionModel::restore(const ModelSnapshot& s) {
   }
   counters_ = s.counters;
   neighbours_.restore(box_, s.neighbour_reference, s.neighbour_reference_strain, s.neighbour_builds);
-  resistance_.set_pattern(particles_, neighbours_.pairs());
+  set_resistance_pattern();
   solution_ = Eigen::Map<const Eigen::VectorXd>(s.last_solution.data(), solution_.size());
   forget_solver_history();  // the snapshot holds the last solution only (as at a checkpoint)
   slots_synced_for_build_ = -1;

@@ -37,6 +37,17 @@ class ResistanceMatrix {
   void add_pair(std::size_t pair_index, const Mat6& aa, const Mat6& ab, const Mat6& ba,
                 const Mat6& bb, double gap);
 
+  /// The same, block column by block column, for an assembly in which each thread writes only
+  /// its own particles' columns: zero block column p and put the drag on its diagonal block;
+  /// add to the diagonal block (p, p); add to pair k's block in block column p — (j, i) when
+  /// p = i, (i, j) when p = j; and set pair k's gap (+∞ outside h_c).
+  void reset_block_column_to_drag(int particle);
+  void add_diagonal(int particle, const Mat6& block) { add_block(particle, diagonal_offset_[particle], block); }
+  void add_pair_block_in_column(std::size_t pair_index, int particle, const Mat6& block) {
+    add_block(particle, particle == pairs_[pair_index].i ? pair_offset_ji_[pair_index] : pair_offset_ij_[pair_index], block);
+  }
+  void set_pair_gap(std::size_t pair_index, double gap) { pair_gap_[pair_index] = gap; }
+
   /// Pairs of the pattern, in the order given to set_pattern.
   std::span<const geometry::NeighbourPair> pairs() const { return pairs_; }
   /// Gap given to add_pair since the last reset_to_drag (+∞ for a pair outside h_c).

@@ -3,6 +3,7 @@
 // (MODEL.md §2), with lubrication (§3), Hertz contact and Cundall–Strack springs (§4) in a
 // Lees–Edwards box or unbounded shear (§5). This is what the integrators see, through
 // integrators::DynamicsModel.
+#include <algorithm>
 #include <cstdint>
 #include <limits>
 #include <memory>
@@ -162,6 +163,31 @@ class SuspensionModel final : public integrators::DynamicsModel {
   /// Gap, normal, |F_n| and ΔU_t of contact c at (strain, x) from the latest solve.
   void update_kinematics(Contact& c, double strain, const double* x) const;
   void ensure_neighbour_list(double strain, const double* x);
+  /// The matrix pattern, and each particle's pairs for the assembly, from the neighbour list.
+  void set_resistance_pattern();
+  /// What one thread's share of the assembly found: the smallest gap (first pair in list
+  /// order on ties), the first coincident pair, and the lubrication gaps floored.
+  struct PairScan {
+    double smallest_gap = std::numeric_limits<double>::infinity();
+    std::size_t smallest_pair = ~std::size_t{0};
+    std::size_t coincident = ~std::size_t{0};
+    std::int64_t floored = 0;
+    void see(std::size_t k, double gap);  // pair k's gap: smallest, or coincident
+    void merge(const PairScan& o) {
+      if (o.smallest_gap < smallest_gap || (o.smallest_gap == smallest_gap && o.smallest_pair < smallest_pair)) {
+        smallest_gap = o.smallest_gap;
+        smallest_pair = o.smallest_pair;
+      }
+      coincident = std::min(coincident, o.coincident);
+      floored += o.floored;
+    }
+  };
+  /// Evaluate what pair k = (α, β) adds to A and the right-hand side at (strain, x)
+  /// (MODEL.md §2–4) and hand it to `sink`: lubrication(blocks, strain forces, h, floored),
+  /// normal_force(Hertz force on α), spring_force(friction on α, torque on both). Returns
+  /// the gap (≤ −2: coincident, and nothing was handed on).
+  template <class Sink>
+  double visit_pair_terms(std::size_t k, double strain, const double* x, Sink& sink) const;
   void evaluate(double strain, const double* x, double* dxdt);
   /// Add every listed pair with h ≤ 2ε that is not yet a contact, with ξ = 0. Returns how many.
   int register_new_contacts(double strain, const double* x);
@@ -175,6 +201,8 @@ class SuspensionModel final : public integrators::DynamicsModel {
   physics::GapGuard gap_guard_;
   geometry::NeighbourList neighbours_;
   mobility::ResistanceMatrix resistance_;
+  std::vector<int> particle_pairs_start_;  // CSR over particles: their pair indices, ascending
+  std::vector<std::size_t> particle_pairs_;
   std::unique_ptr<mobility::MobilitySolver> solver_;
   Eigen::VectorXd rhs_;
   Eigen::VectorXd solution_;
