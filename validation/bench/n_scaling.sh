@@ -5,7 +5,8 @@
 # takes hours), its last frame saved as CSV, then from that state short timed runs with each
 # solver setting. Prints one table row per (N, setting) and the fitted exponent of
 # seconds-per-strain ∝ N^b per setting (rows are appended to OUT/n_scaling.csv; the fit uses
-# all its rows). A state already in OUT is reused (so that settings
+# the fastest row per N, so running the script several times into one OUT takes the noise of
+# a shared machine out). A state already in OUT is reused (so that settings
 # measured at different times see the same states). Usage (repository root, after building):
 #   bash validation/bench/n_scaling.sh [OUT=out/n_scaling] ["250 500 859 2000 4000"] ["SETTING ..."]
 # SETTING: near_contact_1e-6 near_contact_1e-10 near_contact_1e-6_subdomains100
@@ -78,10 +79,15 @@ for setting in dict.fromkeys(r["setting"] for r in rows):
     sel = [r for r in rows if r["setting"] == setting]
     if len(sel) < 2:
         continue
-    n = np.array([float(r["N"]) for r in sel])
-    cost = np.array([float(r["seconds_per_strain"]) for r in sel])
-    mem = np.array([float(r["peak_rss_mb"]) for r in sel])
+    # Repeated rows (the script run again into the same OUT): the fastest run per N, since
+    # on a shared machine other tenants only ever add time.
+    sizes = sorted({int(r["N"]) for r in sel})
+    n = np.array(sizes, dtype=float)
+    cost = np.array([min(float(r["seconds_per_strain"]) for r in sel if int(r["N"]) == m) for m in sizes])
+    mem = np.array([min(float(r["peak_rss_mb"]) for r in sel if int(r["N"]) == m) for m in sizes])
+    runs = min(sum(1 for r in sel if int(r["N"]) == m) for m in sizes)
     b = np.polyfit(np.log(n), np.log(cost), 1)[0]
     bm = np.polyfit(np.log(n), np.log(mem), 1)[0]
-    print(f"{setting}: seconds per strain ∝ N^{b:.2f}, peak RSS ∝ N^{bm:.2f} (N = {int(n.min())}…{int(n.max())})")
+    print(f"{setting}: seconds per strain ∝ N^{b:.2f}, peak RSS ∝ N^{bm:.2f} (N = {sizes[0]}…{sizes[-1]}, "
+          f"fastest of ≥ {runs} runs per N: " + ", ".join(f"{c:.1f}" for c in cost) + " s)")
 PY

@@ -1,19 +1,32 @@
 #!/usr/bin/env bash
-# Speed-up of 2 threads over 1 for `lubdyn run` on the saved N = 859 state (configs of
-# bench/configs), measured back to back in one invocation: prints seconds per strain with
-# --threads 1 and --threads 2 and their ratio per solver setting. Usage (repository root):
-#   bash validation/bench/threads.sh [lubdyn] ["cholmod cg_near_contact"]
+# Speed-up of 2 threads over 1 for `lubdyn run`: for each setting, REPEATS pairs of runs
+# (--threads 1, then --threads 2, back to back) and the ratio of their seconds per strain in
+# each pair; prints every pair and the median ratio (on a shared machine single runs vary by
+# up to ~30%; a pair's ratio much less). A SETTING is a name of bench/configs/solver_NAME.json
+# (the saved N = 859 steady state) or the path of any run config (for instance the
+# run_N_SETTING.json files that validation/bench/n_scaling.sh writes, for other N).
+# Usage (repository root):
+#   bash validation/bench/threads.sh [lubdyn] ["SETTING ..."] [REPEATS=3]
 set -euo pipefail
 lubdyn="${1:-build/src/lubdyn}"
 settings="${2:-cholmod cg_near_contact}"
+repeats="${3:-3}"
 mkdir -p out
-printf "%-16s %14s %14s %8s\n" solver s_per_strain_1 s_per_strain_2 speedup
+py=/usr/bin/python3
+printf "%-44s %14s %14s %8s\n" setting s_per_strain_1 s_per_strain_2 speedup
 for s in $settings; do
-  declare -A cost=()
-  for t in 1 2; do
-    "$lubdyn" run "bench/configs/solver_$s.json" --force --quiet --threads "$t" --out "out/threads-$s-$t"
-    cost[$t]=$(/usr/bin/python3 -c "import json; print(json.load(open('out/threads-$s-$t/summary.json'))['seconds_per_strain'])")
+  if [ -f "$s" ]; then config="$s"; name=$(basename "$s" .json); else config="bench/configs/solver_$s.json"; name="$s"; fi
+  ratios=()
+  for r in $(seq "$repeats"); do
+    declare -A cost=()
+    for t in 1 2; do
+      "$lubdyn" run "$config" --force --quiet --threads "$t" --out "out/threads-$name-$t"
+      cost[$t]=$($py -c "import json; print(json.load(open('out/threads-$name-$t/summary.json'))['seconds_per_strain'])")
+    done
+    ratio=$($py -c "print(${cost[1]} / ${cost[2]})")
+    ratios+=("$ratio")
+    $py -c "print(f'{\"$name\":<44} {${cost[1]}:14.1f} {${cost[2]}:14.1f} {$ratio:8.2f}')"
+    unset cost
   done
-  /usr/bin/python3 -c "print(f'{\"$s\":<16} {${cost[1]}:14.1f} {${cost[2]}:14.1f} {${cost[1]} / ${cost[2]}:8.2f}')"
-  unset cost
+  $py -c "import statistics; print(f'{\"$name median of $repeats\":<74} {statistics.median([$(IFS=,; echo "${ratios[*]}")]):8.2f}')"
 done
