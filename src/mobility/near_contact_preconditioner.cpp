@@ -7,6 +7,7 @@
 
 #include "lubdyn/mobility/mobility_solver.hpp"
 #include "lubdyn/mobility/subdomain_partition.hpp"
+#include "lubdyn/mobility/threading.hpp"
 
 namespace lubdyn::mobility {
 namespace {
@@ -19,7 +20,7 @@ template <class Body>
 int for_each_subdomain(const std::vector<int>& schedule, Body body) {
   const int count = static_cast<int>(schedule.size());
   int failed = -1;
-  if (count <= 1 || omp_get_max_threads() <= 1) {
+  if (count <= 1 || available_threads() <= 1) {
     for (int s : schedule)
       if (!body(s)) failed = std::max(failed, s);
     return failed;

@@ -2,6 +2,8 @@
 
 #include <omp.h>
 
+#include <algorithm>
+
 extern "C" void openblas_set_num_threads(int num_threads);
 
 namespace lubdyn::mobility {
@@ -17,5 +19,7 @@ void set_solver_threads(int threads) {
   // (near_contact_preconditioner.cpp), run on the calling thread.
   omp_set_max_active_levels(1);
 }
+
+int available_threads() { return std::min(omp_get_max_threads(), omp_get_thread_limit()); }
 
 }  // namespace lubdyn::mobility

@@ -1,12 +1,12 @@
 #include "lubdyn/model/suspension_model.hpp"
 
-#include <omp.h>
-
 #include <algorithm>
 #include <cmath>
 #include <limits>
 #include <span>
 #include <string>
+
+#include "lubdyn/mobility/threading.hpp"
 
 namespace lubdyn::model {
 namespace {
@@ -104,7 +104,7 @@ void SuspensionModel::assemble(double strain, const double* x) {
   ensure_neighbour_list(strain, x);
   const auto& pairs = neighbours_.pairs();
   PairScan total;
-  if (omp_get_max_threads() <= 1 || particles_ < 256) {
+  if (mobility::available_threads() <= 1 || particles_ < 256) {
     // Pair by pair: each pair evaluated once, its terms added to both particles (MODEL.md §2–4).
     struct BothParticles {
       mobility::ResistanceMatrix& a;

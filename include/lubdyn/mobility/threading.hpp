@@ -8,4 +8,8 @@ namespace lubdyn::mobility {
 /// thread, for the rest of the process.
 void set_solver_threads(int threads);
 
+/// Threads a parallel region opened now would get: OpenMP's thread count capped by
+/// OMP_THREAD_LIMIT (omp_get_max_threads() alone ignores the limit).
+int available_threads();
+
 }  // namespace lubdyn::mobility
