@@ -9,7 +9,7 @@
 set -euo pipefail
 lubdyn="${1:-build/src/lubdyn}"
 mkdir -p out
-printf "%-24s %8s %8s %10s %13s %13s %17s %12s\n" solver steps solves wall_s ms_per_solve s_per_strain ab4_s_per_strain peak_RSS_MB
+printf "%-30s %8s %8s %10s %13s %13s %17s %12s\n" solver steps solves wall_s ms_per_solve s_per_strain ab4_s_per_strain peak_RSS_MB
 for s in cholmod cg cg_near_contact cg_near_contact_subdomains100 cg_near_contact_dt8e-4 klu; do
   /usr/bin/time -v "$lubdyn" run "bench/configs/solver_$s.json" --force --quiet --threads 1 2> "out/bench-$s.time"
   rss=$(awk -F: '/Maximum resident/ {print $2/1024}' "out/bench-$s.time")
@@ -18,7 +18,7 @@ import json, sys
 s = json.load(open(f"out/bench-{sys.argv[1]}/summary.json"))
 ms = 1e3 * s["wall_seconds"] / s["mobility_solves"]
 dt = s["integrator_config"]["dt"]
-print(f"{sys.argv[1]:<24} {s['steps']:8d} {s['mobility_solves']:8d} {s['wall_seconds']:10.2f} {ms:13.2f} "
+print(f"{sys.argv[1]:<30} {s['steps']:8d} {s['mobility_solves']:8d} {s['wall_seconds']:10.2f} {ms:13.2f} "
       f"{s['seconds_per_strain']:13.1f} {ms / 1e3 / dt:17.1f} {float(sys.argv[2]):12.1f}")
 PY
 done
