@@ -1,7 +1,5 @@
 #include "near_contact_preconditioner.hpp"
 
-#include <omp.h>
-
 #include <algorithm>
 #include <string>
 
@@ -209,10 +207,12 @@ void NearContactPreconditioner::update(const ResistanceMatrix& a) {
     return sub.factorize();
   });
   if (failed >= 0) {
+    // The failing column as a particle's row: copy minor / 6 of that subdomain.
     const Subdomain& sub = *subdomains_[static_cast<std::size_t>(failed)];
-    const std::size_t column = sub.factor->minor;
-    throw SolveError("near-contact preconditioner is not positive definite (column " +
-                     std::to_string(column + 6 * static_cast<std::size_t>(sub.first_copy)) + ")");
+    const std::size_t copy = static_cast<std::size_t>(sub.first_copy) + sub.factor->minor / 6;
+    const int particle = copy < copy_particle_.size() ? copy_particle_[copy] : -1;
+    throw SolveError("near-contact preconditioner is not positive definite (particle " + std::to_string(particle) +
+                     ", subdomain " + std::to_string(failed) + ")");
   }
 }
 
