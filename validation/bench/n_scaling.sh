@@ -77,11 +77,11 @@ import numpy as np
 rows = list(csv.DictReader(open(sys.argv[1])))
 for setting in dict.fromkeys(r["setting"] for r in rows):
     sel = [r for r in rows if r["setting"] == setting]
-    if len(sel) < 2:
-        continue
     # Repeated rows (the script run again into the same OUT): the fastest run per N, since
     # on a shared machine other tenants only ever add time.
     sizes = sorted({int(r["N"]) for r in sel})
+    if len(sizes) < 2:
+        continue
     n = np.array(sizes, dtype=float)
     cost = np.array([min(float(r["seconds_per_strain"]) for r in sel if int(r["N"]) == m) for m in sizes])
     mem = np.array([min(float(r["peak_rss_mb"]) for r in sel if int(r["N"]) == m) for m in sizes])
