@@ -16,6 +16,23 @@ int positive_mod(int a, int b) { return ((a % b) + b) % b; }
 
 }  // namespace
 
+PairsByParticle pairs_by_particle(int particles, std::span<const NeighbourPair> pairs) {
+  PairsByParticle by;
+  by.start.assign(static_cast<std::size_t>(particles) + 1, 0);
+  for (const auto& pr : pairs) {
+    ++by.start[static_cast<std::size_t>(pr.i) + 1];
+    ++by.start[static_cast<std::size_t>(pr.j) + 1];
+  }
+  for (std::size_t p = 0; p < static_cast<std::size_t>(particles); ++p) by.start[p + 1] += by.start[p];
+  by.pair.resize(2 * pairs.size());
+  std::vector<int> fill(by.start.begin(), by.start.end() - 1);
+  for (std::size_t k = 0; k < pairs.size(); ++k) {
+    by.pair[static_cast<std::size_t>(fill[static_cast<std::size_t>(pairs[k].i)]++)] = k;
+    by.pair[static_cast<std::size_t>(fill[static_cast<std::size_t>(pairs[k].j)]++)] = k;
+  }
+  return by;
+}
+
 std::vector<NeighbourPair> brute_force_pairs(const ShearBox& box, std::span<const double> positions,
                                              double strain, double cutoff) {
   const int n = static_cast<int>(positions.size() / 3);

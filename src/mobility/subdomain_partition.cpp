@@ -6,41 +6,21 @@
 
 namespace lubdyn::mobility {
 
-namespace {
-
-struct Adjacency {
-  std::vector<int> start;  // CSR row starts, size particles + 1
-  std::vector<int> partner;
-};
-
-Adjacency adjacency_of(int particles, std::span<const geometry::NeighbourPair> pairs) {
-  Adjacency g;
-  g.start.assign(static_cast<std::size_t>(particles) + 1, 0);
-  for (const auto& p : pairs) {
-    ++g.start[static_cast<std::size_t>(p.i) + 1];
-    ++g.start[static_cast<std::size_t>(p.j) + 1];
-  }
-  for (std::size_t v = 0; v < static_cast<std::size_t>(particles); ++v) g.start[v + 1] += g.start[v];
-  g.partner.resize(2 * pairs.size());
-  std::vector<int> fill(g.start.begin(), g.start.end() - 1);
-  for (const auto& p : pairs) {
-    g.partner[static_cast<std::size_t>(fill[static_cast<std::size_t>(p.i)]++)] = p.j;
-    g.partner[static_cast<std::size_t>(fill[static_cast<std::size_t>(p.j)]++)] = p.i;
-  }
-  return g;
-}
-
-}  // namespace
-
 std::vector<int> grow_subdomains(int particles, std::span<const geometry::NeighbourPair> pairs,
                                  int target_size) {
   std::vector<int> domain(static_cast<std::size_t>(particles), 0);
   if (target_size <= 0 || target_size >= particles) return domain;
-  const Adjacency g = adjacency_of(particles, pairs);
-  const auto neighbours = [&g](int v) {
-    return std::span<const int>(g.partner).subspan(static_cast<std::size_t>(g.start[static_cast<std::size_t>(v)]),
-                                                   static_cast<std::size_t>(g.start[static_cast<std::size_t>(v) + 1] -
-                                                                            g.start[static_cast<std::size_t>(v)]));
+  // The partners of each particle, in the order of its pairs.
+  const geometry::PairsByParticle by = geometry::pairs_by_particle(particles, pairs);
+  std::vector<int> partner(by.pair.size());
+  for (int v = 0; v < particles; ++v)
+    for (int q = by.start[static_cast<std::size_t>(v)]; q < by.start[static_cast<std::size_t>(v) + 1]; ++q) {
+      const auto& pr = pairs[by.pair[static_cast<std::size_t>(q)]];
+      partner[static_cast<std::size_t>(q)] = pr.i == v ? pr.j : pr.i;
+    }
+  const auto neighbours = [&by, &partner](int v) {
+    const auto first = static_cast<std::size_t>(by.start[static_cast<std::size_t>(v)]);
+    return std::span<const int>(partner).subspan(first, static_cast<std::size_t>(by.start[static_cast<std::size_t>(v) + 1]) - first);
   };
 
   std::fill(domain.begin(), domain.end(), -1);

@@ -46,20 +46,7 @@ void SuspensionModel::ensure_neighbour_list(double strain, const double* x) {
 void SuspensionModel::set_resistance_pattern() {
   const auto& pairs = neighbours_.pairs();
   resistance_.set_pattern(particles_, pairs);
-  // Each particle's pairs in ascending pair index: the order a pair-by-pair loop visits them.
-  particle_pairs_start_.assign(static_cast<std::size_t>(particles_) + 1, 0);
-  for (const auto& pr : pairs) {
-    ++particle_pairs_start_[static_cast<std::size_t>(pr.i) + 1];
-    ++particle_pairs_start_[static_cast<std::size_t>(pr.j) + 1];
-  }
-  for (std::size_t p = 0; p < static_cast<std::size_t>(particles_); ++p)
-    particle_pairs_start_[p + 1] += particle_pairs_start_[p];
-  particle_pairs_.resize(2 * pairs.size());
-  std::vector<int> fill(particle_pairs_start_.begin(), particle_pairs_start_.end() - 1);
-  for (std::size_t k = 0; k < pairs.size(); ++k) {
-    particle_pairs_[static_cast<std::size_t>(fill[static_cast<std::size_t>(pairs[k].i)]++)] = k;
-    particle_pairs_[static_cast<std::size_t>(fill[static_cast<std::size_t>(pairs[k].j)]++)] = k;
-  }
+  pairs_of_particle_ = geometry::pairs_by_particle(particles_, pairs);
 }
 
 template <class Sink>
@@ -89,10 +76,7 @@ double SuspensionModel::visit_pair_terms(std::size_t k, double strain, const dou
 
 void SuspensionModel::PairScan::see(std::size_t k, double gap) {
   if (!(gap > -2.0)) coincident = std::min(coincident, k);
-  if (gap < smallest_gap || (gap == smallest_gap && k < smallest_pair)) {
-    smallest_gap = gap;
-    smallest_pair = k;
-  }
+  take_if_smaller(k, gap);
 }
 
 void SuspensionModel::assemble(double strain, const double* x) {
@@ -150,10 +134,12 @@ void SuspensionModel::assemble(double strain, const double* x) {
       void lubrication(const physics::LubricationBlocks& b, const Eigen::Matrix<double, 12, 1>& f, double h, bool floored) {
         a.add_diagonal(p, alpha ? b.aa : b.bb);
         a.add_pair_block_in_column(k, p, alpha ? b.ba : b.ab);
-        if (alpha) force += f.head<6>(); else force += f.tail<6>();
         if (alpha) {
+          force += f.head<6>();
           a.set_pair_gap(k, h);
           if (floored) ++scan.floored;
+        } else {
+          force += f.tail<6>();
         }
       }
       void normal_force(const Vec3& f) {
@@ -171,8 +157,8 @@ void SuspensionModel::assemble(double strain, const double* x) {
       for (int p = 0; p < particles_; ++p) {
         resistance_.reset_block_column_to_drag(p);
         Vec6 force = Vec6::Zero();
-        for (int q = particle_pairs_start_[static_cast<std::size_t>(p)]; q < particle_pairs_start_[static_cast<std::size_t>(p) + 1]; ++q) {
-          const std::size_t k = particle_pairs_[static_cast<std::size_t>(q)];
+        for (int q = pairs_of_particle_.start[static_cast<std::size_t>(p)]; q < pairs_of_particle_.start[static_cast<std::size_t>(p) + 1]; ++q) {
+          const std::size_t k = pairs_of_particle_.pair[static_cast<std::size_t>(q)];
           OneParticle sink{resistance_, force, scan, k, p, pairs[k].i == p};
           if (sink.alpha) resistance_.set_pair_gap(k, std::numeric_limits<double>::infinity());
           const double gap = visit_pair_terms(k, strain, x, sink);

@@ -5,6 +5,7 @@
 // range + skin at build time. It stays valid (a superset of the pairs closer than `range`)
 // until the rebuild criterion fires; see needs_rebuild() for why the criterion is safe under
 // shear, where the affine motion alone moves neighbours by |d_y|·Δγ.
+#include <cstddef>
 #include <cstdint>
 #include <span>
 #include <vector>
@@ -34,6 +35,14 @@ std::vector<NeighbourPair> brute_force_pairs(const ShearBox& box, std::span<cons
 /// below the primary cell. Pairs are returned sorted by (i, j).
 std::vector<NeighbourPair> cell_search_pairs(const ShearBox& box, std::span<const double> positions,
                                              double strain, double cutoff);
+
+/// Each particle's pairs as indices into a pair list, ascending (compressed rows): particle
+/// p's are pair[start[p] .. start[p + 1]) — the order in which a loop over the list meets them.
+struct PairsByParticle {
+  std::vector<int> start;
+  std::vector<std::size_t> pair;
+};
+PairsByParticle pairs_by_particle(int particles, std::span<const NeighbourPair> pairs);
 
 class NeighbourList {
  public:

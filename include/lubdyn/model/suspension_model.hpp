@@ -173,11 +173,14 @@ class SuspensionModel final : public integrators::DynamicsModel {
     std::size_t coincident = ~std::size_t{0};
     std::int64_t floored = 0;
     void see(std::size_t k, double gap);  // pair k's gap: smallest, or coincident
-    void merge(const PairScan& o) {
-      if (o.smallest_gap < smallest_gap || (o.smallest_gap == smallest_gap && o.smallest_pair < smallest_pair)) {
-        smallest_gap = o.smallest_gap;
-        smallest_pair = o.smallest_pair;
+    void take_if_smaller(std::size_t k, double gap) {
+      if (gap < smallest_gap || (gap == smallest_gap && k < smallest_pair)) {
+        smallest_gap = gap;
+        smallest_pair = k;
       }
+    }
+    void merge(const PairScan& o) {
+      take_if_smaller(o.smallest_pair, o.smallest_gap);
       coincident = std::min(coincident, o.coincident);
       floored += o.floored;
     }
@@ -201,8 +204,7 @@ class SuspensionModel final : public integrators::DynamicsModel {
   physics::GapGuard gap_guard_;
   geometry::NeighbourList neighbours_;
   mobility::ResistanceMatrix resistance_;
-  std::vector<int> particle_pairs_start_;  // CSR over particles: their pair indices, ascending
-  std::vector<std::size_t> particle_pairs_;
+  geometry::PairsByParticle pairs_of_particle_;  // for the particle-by-particle assembly
   std::unique_ptr<mobility::MobilitySolver> solver_;
   Eigen::VectorXd rhs_;
   Eigen::VectorXd solution_;
