@@ -167,10 +167,12 @@ TEST_F(Restart, NearContactCgSigkillThenResumeIsBitwiseIdentical) {
   EXPECT_EQ(j2.at("segments").get<int>(), 2);
 }
 
-// The near-contact CG splits its product and, with subdomains, its factorisations and
-// triangular solves over the threads. A run on two threads must give the one-thread run's
-// frames bit for bit: each factor and each sum is fixed by the partition, never by the thread
-// count (near_contact_preconditioner.hpp). Subdomains of 25 split these ~100 particles into
+// The near-contact CG splits its product, its vector updates and dot products and, with
+// subdomains, its factorisations and triangular solves over the threads. A run on two threads
+// must give the one-thread run's frames bit for bit: each factor and each sum is fixed by the
+// partition and the fixed chunks of the dot products, never by the thread count
+// (near_contact_preconditioner.hpp, team_sum.hpp; this test fails when the chunk sums are
+// added in another order on two threads). Subdomains of 25 split these ~100 particles into
 // several; 0 is the one-factor default. The children run without this suite's
 // OMP_THREAD_LIMIT=1, so that --threads 2 does start two threads.
 TEST(Threads, NearContactCgOnTwoThreadsIsBitwiseIdenticalToOne) {

@@ -2,15 +2,21 @@
 // - Eigen's CG with a 6×6 block-Jacobi preconditioner (NOTES.md: ~40 ms at N = 859, thousands
 //   of iterations once gaps reach 1e-6);
 // - our PCG loop with the near-contact Cholesky preconditioner (near_contact_preconditioner.hpp),
-//   which takes the 1/h stiffness of the nearly touching pairs out of the iteration.
+//   which takes the 1/h stiffness of the nearly touching pairs out of the iteration. The whole
+//   loop runs in one parallel region (products, preconditioner, vector updates and dot
+//   products all shared over the threads), with dot products summed in a fixed order
+//   (team_sum.hpp), so that the iterates do not depend on the thread count.
 // Both stop at ‖b − A x‖ ≤ tolerance ‖b‖ (Eigen's criterion).
 #include <Eigen/IterativeLinearSolvers>
 #include <Eigen/LU>
 
+#include <cmath>
 #include <vector>
 
 #include "mobility_backends.hpp"
 #include "near_contact_preconditioner.hpp"
+#include "team_sum.hpp"
+#include "lubdyn/mobility/threading.hpp"
 
 namespace lubdyn::mobility {
 namespace {
@@ -108,53 +114,126 @@ class NearContactCgSolver final : public MobilitySolver {
     const bool refactor = refactor_next_ || preconditioner_.pattern_is_stale(a);
     if (refactor) preconditioner_.update(a);
     if (x.size() != b.size()) x = Eigen::VectorXd::Zero(b.size());
-    const double b_norm = b.norm();
-    if (b_norm == 0.0) {
+    const Eigen::Index n = b.size();
+    residual_.resize(n);
+    product_.resize(n);
+    z_.resize(n);
+    direction_.resize(n);
+    sums_.resize(n);
+    preconditioner_.clear_failure();
+    // One factor: its triangular solves are serial, and a team around them measured 6% slower
+    // on two threads than leaving the loop on one thread with only the product parallel.
+    const Outcome out = iterate(a, b, x, available_threads() > 1 && preconditioner_.subdomains() > 1);
+    if (out.preconditioner_failed) {
+      refactor_next_ = true;
+      preconditioner_.throw_if_failed();
+    }
+    if (out.b_norm == 0.0) {
       x.setZero();
       return {};
     }
-    residual_.resize(b.size());
-    product_.resize(b.size());
-    a.multiply(x, product_);
-    residual_ = b - product_;
-    const double threshold = tolerance_ * b_norm;
-    double r_norm = residual_.norm();
-    int iteration = 0;
-    if (r_norm > threshold) {
-      preconditioner_.apply(residual_, z_);
-      direction_ = z_;
-      double rz = residual_.dot(z_);
-      while (iteration < max_iterations_) {
-        a.multiply(direction_, product_);
-        const double alpha = rz / direction_.dot(product_);
-        x.noalias() += alpha * direction_;
-        residual_.noalias() -= alpha * product_;
-        ++iteration;
-        r_norm = residual_.norm();
-        if (r_norm <= threshold) break;
-        preconditioner_.apply(residual_, z_);
-        const double rz_next = residual_.dot(z_);
-        direction_ = z_ + (rz_next / rz) * direction_;
-        rz = rz_next;
-      }
-    }
-    const double relative = r_norm / b_norm;
-    if (!(r_norm <= threshold)) {
+    const double relative = out.r_norm / out.b_norm;
+    if (!(out.r_norm <= tolerance_ * out.b_norm)) {
       refactor_next_ = true;
-      throw not_converged(relative, iteration);
+      throw not_converged(relative, out.iterations);
     }
-    if (refactor) iterations_after_refactor_ = iteration;
-    refactor_next_ = iteration > 2 * iterations_after_refactor_ + 4;
-    return {iteration, relative, refactor ? 1 : 0};
+    if (refactor) iterations_after_refactor_ = out.iterations;
+    refactor_next_ = out.iterations > 2 * iterations_after_refactor_ + 4;
+    return {out.iterations, relative, refactor ? 1 : 0};
   }
 
  private:
+  struct Outcome {
+    double b_norm = 0.0, r_norm = 0.0;
+    int iterations = 0;
+    bool preconditioner_failed = false;
+  };
+
+  // The PCG loop, in one parallel region: every thread runs the whole loop, the product, the
+  // preconditioner and the vector updates share out their ranges (`omp for`), and the dot
+  // products are TeamSums, which every thread gets bit for bit the same, so all threads take
+  // the same branches and the result does not depend on their number.
+  Outcome iterate(const ResistanceMatrix& a, const Eigen::VectorXd& b, Eigen::VectorXd& x, bool in_parallel) {
+    Outcome out;
+    const Eigen::Index n = b.size();
+    const double* bv = b.data();
+    double* xv = x.data();
+    double* rv = residual_.data();
+    double* zv = z_.data();
+    double* dv = direction_.data();
+    double* qv = product_.data();
+    // Outside a team the loop runs on this thread and the product opens its own parallel
+    // region (not nested inside an inactive one: libgomp then starts a fresh team at every
+    // product, measured 2.3× slower).
+    const auto product = [&a, in_parallel](const Eigen::VectorXd& v, Eigen::VectorXd& av) {
+      if (in_parallel)
+        a.multiply_in_team(v, av);
+      else
+        a.multiply(v, av);
+    };
+    const auto loop = [&]() {
+      int parity = 0;
+      const double b_norm = std::sqrt(sums_(parity, [bv](Eigen::Index f, Eigen::Index l) { return chunk_dot(bv, bv, f, l); }));
+      const double threshold = tolerance_ * b_norm;
+      double r_norm = 0.0;
+      int iteration = 0;
+      bool failed = false;
+      if (b_norm > 0.0) {
+        product(x, product_);
+        r_norm = std::sqrt(sums_(parity, [=](Eigen::Index f, Eigen::Index l) {
+          for (Eigen::Index i = f; i < l; ++i) rv[i] = bv[i] - qv[i];
+          return chunk_dot(rv, rv, f, l);
+        }));
+      }
+      if (b_norm > 0.0 && r_norm > threshold) {
+        failed = !preconditioner_.apply_in_team(residual_, z_);
+        double rz = sums_(parity, [=](Eigen::Index f, Eigen::Index l) {
+          for (Eigen::Index i = f; i < l; ++i) dv[i] = zv[i];
+          return chunk_dot(rv, zv, f, l);
+        });
+        while (!failed && iteration < max_iterations_) {
+          product(direction_, product_);
+          const double dq = sums_(parity, [=](Eigen::Index f, Eigen::Index l) { return chunk_dot(dv, qv, f, l); });
+          const double alpha = rz / dq;
+          r_norm = std::sqrt(sums_(parity, [=](Eigen::Index f, Eigen::Index l) {
+            for (Eigen::Index i = f; i < l; ++i) {
+              xv[i] += alpha * dv[i];
+              rv[i] -= alpha * qv[i];
+            }
+            return chunk_dot(rv, rv, f, l);
+          }));
+          ++iteration;
+          if (r_norm <= threshold) break;
+          failed = !preconditioner_.apply_in_team(residual_, z_);
+          const double rz_next = sums_(parity, [=](Eigen::Index f, Eigen::Index l) { return chunk_dot(rv, zv, f, l); });
+          const double beta = rz_next / rz;
+#pragma omp for schedule(static)
+          for (Eigen::Index c = 0; c < sums_.chunks(); ++c) {
+            const Eigen::Index last = std::min(n, (c + 1) * TeamSum::chunk_length);
+            for (Eigen::Index i = c * TeamSum::chunk_length; i < last; ++i) dv[i] = zv[i] + beta * dv[i];
+          }
+          rz = rz_next;
+        }
+      }
+#pragma omp single
+      out = {b_norm, r_norm, iteration, failed};
+    };
+    if (in_parallel) {
+#pragma omp parallel
+      loop();
+    } else {
+      loop();
+    }
+    return out;
+  }
+
   double tolerance_;
   int max_iterations_;
   bool refactor_next_ = true;
   int iterations_after_refactor_ = 0;
   NearContactPreconditioner preconditioner_;
   Eigen::VectorXd residual_, z_, direction_, product_;
+  TeamSum sums_;
 };
 
 }  // namespace

@@ -102,6 +102,8 @@ void NearContactPreconditioner::build_subdomain_copies(const ResistanceMatrix& a
     }
   }
   identity_copies_ = count == 1 && copy_particle_.size() == static_cast<std::size_t>(particles);
+  copy_rhs_.resize(6 * static_cast<Eigen::Index>(copy_particle_.size()));
+  copy_solution_.resize(copy_rhs_.size());
   copies_start_.assign(static_cast<std::size_t>(particles) + 1, 0);
   copies_of_particle_.clear();
   for (int p = 0; p < particles; ++p) {
@@ -217,36 +219,60 @@ void NearContactPreconditioner::update(const ResistanceMatrix& a) {
 }
 
 void NearContactPreconditioner::apply(const Eigen::VectorXd& r, Eigen::VectorXd& z) {
-  if (identity_copies_) {  // one subdomain: P's blocks are the particles
-    Subdomain& sub = *subdomains_.front();
-    sub.workspace.solve(sub.factor, r, z, &sub.common, "near-contact preconditioner: ");
-    return;
+  z.resize(r.size());
+  clear_failure();
+  // One factor: CHOLMOD on this thread, outside any parallel region (see for_each_subdomain).
+  if (identity_copies_ || subdomains_.size() <= 1 || available_threads() <= 1) {
+    apply_in_team(r, z);
+  } else {
+#pragma omp parallel
+    apply_in_team(r, z);
   }
-  // Additive Schwarz: z = Σ_s R_sᵀ P_s⁻¹ R_s r, the subdomains in parallel.
+  throw_if_failed();
+}
+
+void NearContactPreconditioner::throw_if_failed() const {
+  if (failed_subdomain_ >= 0)
+    throw SolveError("near-contact preconditioner: cholmod_solve2 failed (status " +
+                     std::to_string(subdomains_[static_cast<std::size_t>(failed_subdomain_)]->common.status) +
+                     ", subdomain " + std::to_string(failed_subdomain_) + ")");
+}
+
+bool NearContactPreconditioner::apply_in_team(const Eigen::VectorXd& r, Eigen::VectorXd& z) {
+  if (identity_copies_) {  // one subdomain: P's blocks are the particles
+#pragma omp single
+    {
+      Subdomain& sub = *subdomains_.front();
+      if (!sub.workspace.solve(sub.factor, r.data(), z.data(), r.size(), &sub.common)) failed_subdomain_ = 0;
+    }
+    return failed_subdomain_ < 0;
+  }
+  // Additive Schwarz: z = Σ_s R_sᵀ P_s⁻¹ R_s r, the subdomains shared out over the threads.
   const int copies = static_cast<int>(copy_particle_.size());
   const int particles = static_cast<int>(copies_start_.size()) - 1;
-  copy_rhs_.resize(6 * copies);
-  copy_solution_.resize(6 * copies);
-  z.resize(r.size());
-#pragma omp parallel for schedule(static)
+  const int count = static_cast<int>(schedule_.size());
+#pragma omp for schedule(static)
   for (int e = 0; e < copies; ++e) copy_rhs_.segment<6>(6 * e) = r.segment<6>(6 * copy_particle_[static_cast<std::size_t>(e)]);
-  const int failed = for_each_subdomain(schedule_, [this](int s) {
+#pragma omp for schedule(dynamic, 1)
+  for (int q = 0; q < count; ++q) {
+    const int s = schedule_[static_cast<std::size_t>(q)];
     Subdomain& sub = *subdomains_[static_cast<std::size_t>(s)];
     const Eigen::Index offset = 6 * static_cast<Eigen::Index>(sub.first_copy);
-    return sub.workspace.solve(sub.factor, copy_rhs_.data() + offset, copy_solution_.data() + offset,
-                               6 * static_cast<Eigen::Index>(sub.copies), &sub.common);
-  });
+    if (!sub.workspace.solve(sub.factor, copy_rhs_.data() + offset, copy_solution_.data() + offset,
+                             6 * static_cast<Eigen::Index>(sub.copies), &sub.common)) {
+#pragma omp critical(near_contact_failure)
+      failed_subdomain_ = std::max(failed_subdomain_, s);
+    }
+  }
   // Each particle sums its copies in ascending copy order: the same sum whatever the threads.
-#pragma omp parallel for schedule(static)
+#pragma omp for schedule(static)
   for (int p = 0; p < particles; ++p) {
     Vec6 sum = Vec6::Zero();
     for (int k = copies_start_[static_cast<std::size_t>(p)]; k < copies_start_[static_cast<std::size_t>(p) + 1]; ++k)
       sum += copy_solution_.segment<6>(6 * copies_of_particle_[static_cast<std::size_t>(k)]);
     z.segment<6>(6 * p) = sum;
   }
-  if (failed >= 0)
-    throw SolveError("near-contact preconditioner: cholmod_solve2 failed (status " +
-                     std::to_string(subdomains_[static_cast<std::size_t>(failed)]->common.status) + ")");
+  return failed_subdomain_ < 0;
 }
 
 }  // namespace lubdyn::mobility

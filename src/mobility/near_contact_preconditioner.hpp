@@ -55,6 +55,14 @@ class NearContactPreconditioner {
   void reset() { release(); }
   /// z = P⁻¹ r.
   void apply(const Eigen::VectorXd& r, Eigen::VectorXd& z);
+  /// The same, called by every thread of an enclosing parallel region, z sized by the caller:
+  /// the gather, the subdomain solves and the sum of the copies are `omp for` loops, each
+  /// closed by its barrier (a single factor is solved by one thread). Throws nothing; false,
+  /// in every thread, when a triangular solve failed since the last clear_failure().
+  bool apply_in_team(const Eigen::VectorXd& r, Eigen::VectorXd& z);
+  void clear_failure() { failed_subdomain_ = -1; }
+  /// Throw the SolveError for a failed apply_in_team (with CHOLMOD's status); nothing otherwise.
+  void throw_if_failed() const;
   /// Number of subdomains (1 with subdomain_size 0) of the current pattern; 0 before update().
   int subdomains() const { return static_cast<int>(subdomains_.size()); }
 
@@ -100,6 +108,7 @@ class NearContactPreconditioner {
   std::vector<int> copies_of_particle_;
   bool identity_copies_ = true;        // copy e is particle e (no gather/scatter needed)
   Eigen::VectorXd copy_rhs_, copy_solution_;
+  int failed_subdomain_ = -1;          // highest subdomain whose solve failed in apply_in_team
   std::int64_t pattern_version_ = -1;
 };
 

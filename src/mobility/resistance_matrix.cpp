@@ -62,11 +62,16 @@ void ResistanceMatrix::set_pattern(int particles, std::span<const geometry::Neig
 }
 
 void ResistanceMatrix::multiply(const Eigen::VectorXd& x, Eigen::VectorXd& y) const {
+#pragma omp parallel
+  multiply_in_team(x, y);
+}
+
+void ResistanceMatrix::multiply_in_team(const Eigen::VectorXd& x, Eigen::VectorXd& y) const {
   const int* outer = matrix_.outerIndexPtr();
   const double* values = matrix_.valuePtr();
   const double* xv = x.data();
   double* yv = y.data();
-#pragma omp parallel for schedule(static)
+#pragma omp for schedule(static)
   for (int column_block = 0; column_block < particles_; ++column_block) {
     const int first = block_rows_start_[static_cast<std::size_t>(column_block)];
     const int blocks = block_rows_start_[static_cast<std::size_t>(column_block) + 1] - first;

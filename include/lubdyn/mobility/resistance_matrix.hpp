@@ -63,6 +63,9 @@ class ResistanceMatrix {
   /// The block structure replaces the per-entry row indices (a third less memory traffic)
   /// and gives each dot product six independent partial sums.
   void multiply(const Eigen::VectorXd& x, Eigen::VectorXd& y) const;
+  /// The same, called by every thread of an enclosing parallel region (an `omp for` with its
+  /// closing barrier; outside a parallel region it runs on the calling thread alone).
+  void multiply_in_team(const Eigen::VectorXd& x, Eigen::VectorXd& y) const;
   int particles() const { return particles_; }
   /// Incremented whenever the pattern changes; solvers redo their symbolic analysis then.
   std::int64_t pattern_version() const { return pattern_version_; }
