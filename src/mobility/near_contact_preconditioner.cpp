@@ -119,6 +119,15 @@ void NearContactPreconditioner::build_subdomain_copies(const ResistanceMatrix& a
           const int li = ei - sub.first_copy, lj = ej - sub.first_copy;
           sub.pairs.push_back({std::min(li, lj), std::max(li, lj), k, li > lj});
         }
+  // Subdomain factors are simplicial. CHOLMOD makes a factor supernodal when it has enough
+  // fill (here from ~150 particles), and a supernodal solve calls BLAS, whose calls Debian's
+  // OpenBLAS (pthreads build) serialises on a mutex when two threads make them: at N = 4000,
+  // subdomains of 400 took 19.5 s on two threads against 7.5 simplicial, and simplicial was
+  // also 0.82× the time on one thread (PERFORMANCE.md, "Threads"). One factor for the whole
+  // box stays supernodal (half the time of simplicial at N = 4000, and no concurrent calls).
+  // The choice does not depend on the thread count, so neither does the answer.
+  if (subdomains_.size() > 1)
+    for (auto& sub : subdomains_) sub->common.supernodal = CHOLMOD_SIMPLICIAL;
   // Largest first, so that the dynamic schedule ends with the small ones.
   schedule_.resize(subdomains_.size());
   for (std::size_t s = 0; s < schedule_.size(); ++s) schedule_[s] = static_cast<int>(s);
