@@ -16,7 +16,6 @@
 #include "mobility_backends.hpp"
 #include "near_contact_preconditioner.hpp"
 #include "team_sum.hpp"
-#include "lubdyn/mobility/threading.hpp"
 
 namespace lubdyn::mobility {
 namespace {
@@ -121,9 +120,9 @@ class NearContactCgSolver final : public MobilitySolver {
     direction_.resize(n);
     sums_.resize(n);
     preconditioner_.clear_failure();
-    // One factor: its triangular solves are serial, and a team around them measured 6% slower
-    // on two threads than leaving the loop on one thread with only the product parallel.
-    const Outcome out = iterate(a, b, x, available_threads() > 1 && preconditioner_.subdomains() > 1);
+    // One factor: the loop stays on this thread with only the product parallel (a team
+    // around its serial triangular solves was 6% slower on two threads).
+    const Outcome out = iterate(a, b, x, preconditioner_.shares_over_threads());
     if (out.preconditioner_failed) {
       refactor_next_ = true;
       preconditioner_.throw_if_failed();
@@ -155,7 +154,6 @@ class NearContactCgSolver final : public MobilitySolver {
   // the same branches and the result does not depend on their number.
   Outcome iterate(const ResistanceMatrix& a, const Eigen::VectorXd& b, Eigen::VectorXd& x, bool in_parallel) {
     Outcome out;
-    const Eigen::Index n = b.size();
     const double* bv = b.data();
     double* xv = x.data();
     double* rv = residual_.data();
@@ -207,11 +205,9 @@ class NearContactCgSolver final : public MobilitySolver {
           failed = !preconditioner_.apply_in_team(residual_, z_);
           const double rz_next = sums_(parity, [=](Eigen::Index f, Eigen::Index l) { return chunk_dot(rv, zv, f, l); });
           const double beta = rz_next / rz;
-#pragma omp for schedule(static)
-          for (Eigen::Index c = 0; c < sums_.chunks(); ++c) {
-            const Eigen::Index last = std::min(n, (c + 1) * TeamSum::chunk_length);
-            for (Eigen::Index i = c * TeamSum::chunk_length; i < last; ++i) dv[i] = zv[i] + beta * dv[i];
-          }
+          sums_.for_each_chunk([=](Eigen::Index, Eigen::Index f, Eigen::Index l) {
+            for (Eigen::Index i = f; i < l; ++i) dv[i] = zv[i] + beta * dv[i];
+          });
           rz = rz_next;
         }
       }

@@ -10,15 +10,19 @@
 namespace lubdyn::mobility {
 namespace {
 
+/// Whether work over `subdomains` subdomains is shared over the OpenMP threads. Not with one
+/// subdomain or one thread: a parallel region around a single CHOLMOD factor only adds cost
+/// (CHOLMOD's own OpenMP loops nested inside one: 9.4 against 5.0 ms per step at N = 859; a
+/// team waiting on one serial solve: 6% slower, PERFORMANCE.md).
+bool shared_over_threads(std::size_t subdomains) { return subdomains > 1 && available_threads() > 1; }
+
 /// Run ok = body(s) for each subdomain s in `schedule` order, over the OpenMP threads (dynamic
-/// schedule); returns the highest s whose body failed, or −1. With one subdomain or one thread
-/// it opens no parallel region: CHOLMOD's own OpenMP loops inside one would start a nested
-/// team of threads at every call (measured: 9.4 against 5.0 ms per step at N = 859).
+/// schedule) when shared_over_threads; returns the highest s whose body failed, or −1.
 template <class Body>
 int for_each_subdomain(const std::vector<int>& schedule, Body body) {
   const int count = static_cast<int>(schedule.size());
   int failed = -1;
-  if (count <= 1 || available_threads() <= 1) {
+  if (!shared_over_threads(schedule.size())) {
     for (int s : schedule)
       if (!body(s)) failed = std::max(failed, s);
     return failed;
@@ -230,15 +234,16 @@ void NearContactPreconditioner::update(const ResistanceMatrix& a) {
 void NearContactPreconditioner::apply(const Eigen::VectorXd& r, Eigen::VectorXd& z) {
   z.resize(r.size());
   clear_failure();
-  // One factor: CHOLMOD on this thread, outside any parallel region (see for_each_subdomain).
-  if (identity_copies_ || subdomains_.size() <= 1 || available_threads() <= 1) {
+  if (shares_over_threads()) {
+#pragma omp parallel
     apply_in_team(r, z);
   } else {
-#pragma omp parallel
     apply_in_team(r, z);
   }
   throw_if_failed();
 }
+
+bool NearContactPreconditioner::shares_over_threads() const { return shared_over_threads(subdomains_.size()); }
 
 void NearContactPreconditioner::throw_if_failed() const {
   if (failed_subdomain_ >= 0)

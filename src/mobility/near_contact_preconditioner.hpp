@@ -65,6 +65,10 @@ class NearContactPreconditioner {
   void throw_if_failed() const;
   /// Number of subdomains (1 with subdomain_size 0) of the current pattern; 0 before update().
   int subdomains() const { return static_cast<int>(subdomains_.size()); }
+  /// Whether apply() shares its work over the OpenMP threads: more than one subdomain and more
+  /// than one thread (one factor stays on the calling thread). Callers that open their own
+  /// team around apply_in_team follow the same rule.
+  bool shares_over_threads() const;
 
  private:
   // A coupled pair of A inside one subdomain, as the block (high, low) of P_s, in copy indices

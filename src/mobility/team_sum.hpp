@@ -35,13 +35,21 @@ class TeamSum {
   double operator()(int& parity, ChunkSum chunk_sum) {
     std::vector<double>& partial = buffers_[static_cast<std::size_t>(parity)];
     parity ^= 1;
-    const Eigen::Index count = chunks();
-#pragma omp for schedule(static)
-    for (Eigen::Index c = 0; c < count; ++c)
-      partial[static_cast<std::size_t>(c)] = chunk_sum(c * chunk_length, std::min(length_, (c + 1) * chunk_length));
+    for_each_chunk([&](Eigen::Index c, Eigen::Index first, Eigen::Index last) {
+      partial[static_cast<std::size_t>(c)] = chunk_sum(first, last);
+    });
     double sum = 0.0;
     for (double v : partial) sum += v;
     return sum;
+  }
+
+  /// Called by every thread of the team: body(chunk, first, last) for each chunk, shared out
+  /// as an `omp for` (closing barrier), for element-wise updates over the same chunks.
+  template <class Body>
+  void for_each_chunk(Body body) const {
+    const Eigen::Index count = chunks();
+#pragma omp for schedule(static)
+    for (Eigen::Index c = 0; c < count; ++c) body(c, c * chunk_length, std::min(length_, (c + 1) * chunk_length));
   }
 
  private:
