@@ -204,6 +204,33 @@ TEST(Threads, NearContactCgOnTwoThreadsIsBitwiseIdenticalToOne) {
   }
 }
 
+// The same for the assembly, which is shared over the threads only from 256 particles
+// (suspension_model.cpp): below that, as in the test above, both runs assemble pair by pair
+// on one thread. Here ~267 particles (φ = 0.3, L = 15.5), so the two-thread run assembles
+// particle by particle, each particle adding its pairs in ascending pair order, and must give
+// the one-thread pair loop's frames bit for bit (it fails when the particle loop takes its
+// pairs in descending order: the sums then round differently).
+TEST(Threads, SharedAssemblyOnTwoThreadsIsBitwiseIdenticalToOne) {
+  const fs::path base = testing::scratch_directory("threads-assembly");
+  for (int threads : {1, 2}) {
+    const std::string name = "t" + std::to_string(threads);
+    auto c = near_contact_config_for(base / name);
+    c["particles"]["box_length"] = 15.5;
+    c["solver"]["subdomain_size"] = 100;
+    c["run"]["strain"] = 0.1;
+    c["run"]["sample_interval"] = 0.02;
+    testing::write_text(base / (name + ".json"), c.dump());
+    std::string command = "env -u OMP_THREAD_LIMIT " LUBDYN_EXECUTABLE " run --quiet --threads ";
+    command += std::to_string(threads) + " " + (base / (name + ".json")).string() + " > /dev/null 2>&1";
+    ASSERT_EQ(std::system(command.c_str()), 0) << command;
+  }
+  const auto j1 = read_summary(base / "t1");
+  ASSERT_GE(j1.at("N").get<int>(), 256) << "below the threaded assembly's threshold";
+  expect_same_datasets(base / "t1", base / "t2", {"/particles/all/position/value", "/particles/all/velocity/value",
+                                                  "/particles/all/angular_velocity/value"});
+  EXPECT_EQ(j1.at("cg_iterations"), read_summary(base / "t2").at("cg_iterations"));
+}
+
 TEST_F(Restart, SigtermWritesCheckpointAndExitsNonZero) {
   const fs::path out = base_ / "terminated";
   testing::write_text(base_ / "t.json", config_for(out, {{"kind", "ab4"}, {"dt", 2e-4}}).dump());
