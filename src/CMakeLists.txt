@@ -39,6 +39,9 @@ add_library(lubdyn_core
 target_include_directories(lubdyn_core PUBLIC
   ${PROJECT_SOURCE_DIR}/include ${PROJECT_BINARY_DIR}/generated)
 target_compile_options(lubdyn_core PRIVATE ${LUBDYN_WARNINGS})
+if(LUBDYN_TRACE_CG)
+  target_compile_definitions(lubdyn_core PRIVATE LUBDYN_TRACE_CG=1)
+endif()
 target_link_libraries(lubdyn_core
   PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json SUNDIALS::cvode SUNDIALS::nvecserial
          SUNDIALS::sunnonlinsolfixedpoint

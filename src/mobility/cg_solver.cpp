@@ -12,6 +12,9 @@
 
 #include <cmath>
 #include <vector>
+#ifdef LUBDYN_TRACE_CG
+#include <cstdio>
+#endif
 
 #include "mobility_backends.hpp"
 #include "near_contact_preconditioner.hpp"
@@ -19,6 +22,15 @@
 
 namespace lubdyn::mobility {
 namespace {
+
+#ifdef LUBDYN_TRACE_CG
+// Diagnostics build only (validation/bench/cg_spectrum.sh): one line per CG step length,
+// "cg alpha|beta ITERATION VALUE", from which the Lanczos matrix of P⁻¹A and its extreme
+// eigenvalues follow. Called by one thread of the team.
+void trace_step(const char* what, int iteration, double value) {
+  std::fprintf(stderr, "cg %s %d %.17g\n", what, iteration, value);
+}
+#endif
 
 SolveError not_converged(double relative_residual, long iterations) {
   return SolveError("CG did not converge: relative residual " + std::to_string(relative_residual) +
@@ -193,6 +205,10 @@ class NearContactCgSolver final : public MobilitySolver {
           product(direction_, product_);
           const double dq = sums_(parity, [=](Eigen::Index f, Eigen::Index l) { return chunk_dot(dv, qv, f, l); });
           const double alpha = rz / dq;
+#ifdef LUBDYN_TRACE_CG
+#pragma omp single nowait
+          trace_step("alpha", iteration, alpha);
+#endif
           r_norm = std::sqrt(sums_(parity, [=](Eigen::Index f, Eigen::Index l) {
             for (Eigen::Index i = f; i < l; ++i) {
               xv[i] += alpha * dv[i];
@@ -205,6 +221,10 @@ class NearContactCgSolver final : public MobilitySolver {
           failed = !preconditioner_.apply_in_team(residual_, z_);
           const double rz_next = sums_(parity, [=](Eigen::Index f, Eigen::Index l) { return chunk_dot(rv, zv, f, l); });
           const double beta = rz_next / rz;
+#ifdef LUBDYN_TRACE_CG
+#pragma omp single nowait
+          trace_step("beta", iteration, beta);
+#endif
           sums_.for_each_chunk([=](Eigen::Index, Eigen::Index f, Eigen::Index l) {
             for (Eigen::Index i = f; i < l; ++i) dv[i] = zv[i] + beta * dv[i];
           });
