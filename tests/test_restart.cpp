@@ -217,8 +217,11 @@ TEST(Threads, SharedAssemblyOnTwoThreadsIsBitwiseIdenticalToOne) {
     auto c = near_contact_config_for(base / name);
     c["particles"]["box_length"] = 15.5;
     c["solver"]["subdomain_size"] = 100;
-    c["run"]["strain"] = 0.1;
-    c["run"]["sample_interval"] = 0.02;
+    // 300 steps: enough, since the sums differ from the first assembly on; the test also runs
+    // under the sanitizers, ~5× slower.
+    c["run"]["warmup_strain"] = 0.02;
+    c["run"]["strain"] = 0.04;
+    c["run"]["sample_interval"] = 0.01;
     testing::write_text(base / (name + ".json"), c.dump());
     std::string command = "env -u OMP_THREAD_LIMIT " LUBDYN_EXECUTABLE " run --quiet --threads ";
     command += std::to_string(threads) + " " + (base / (name + ".json")).string() + " > /dev/null 2>&1";
