@@ -12,7 +12,7 @@ out="${1:-out/cg_spectrum}"
 default_states="bench/configs/solver_cg_near_contact_subdomains100.json"
 for n in 250 859 2000 4000; do
   f="out/n_scaling/run_${n}_near_contact_1e-6_subdomains100.json"
-  [ -f "$f" ] && default_states="$default_states $f"
+  if [ -f "$f" ]; then default_states="$default_states $f"; fi
 done
 states="${2:-$default_states}"
 py=/usr/bin/python3
