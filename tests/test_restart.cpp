@@ -167,14 +167,22 @@ TEST_F(Restart, NearContactCgSigkillThenResumeIsBitwiseIdentical) {
   EXPECT_EQ(j2.at("segments").get<int>(), 2);
 }
 
+/// Write `config` to `path` and run it on `threads` threads. The child runs without this
+/// suite's OMP_THREAD_LIMIT=1, so that --threads 2 does start two threads.
+void run_on_threads(const nlohmann::json& config, const fs::path& path, int threads) {
+  testing::write_text(path, config.dump());
+  std::string command = "env -u OMP_THREAD_LIMIT " LUBDYN_EXECUTABLE " run --quiet --threads ";
+  command += std::to_string(threads) + " " + path.string() + " > /dev/null 2>&1";
+  ASSERT_EQ(std::system(command.c_str()), 0) << command;
+}
+
 // The near-contact CG splits its product, its vector updates and dot products and, with
 // subdomains, its factorisations and triangular solves over the threads. A run on two threads
 // must give the one-thread run's frames bit for bit: each factor and each sum is fixed by the
 // partition and the fixed chunks of the dot products, never by the thread count
 // (near_contact_preconditioner.hpp, team_sum.hpp; this test fails when the chunk sums are
 // added in another order on two threads). Subdomains of 25 split these ~100 particles into
-// several; 0 is the one-factor default. The children run without this suite's
-// OMP_THREAD_LIMIT=1, so that --threads 2 does start two threads.
+// several; 0 is the one-factor default.
 TEST(Threads, NearContactCgOnTwoThreadsIsBitwiseIdenticalToOne) {
   const fs::path base = testing::scratch_directory("threads");
   const auto run_name = [](int subdomain_size, int threads) {
@@ -190,10 +198,7 @@ TEST(Threads, NearContactCgOnTwoThreadsIsBitwiseIdenticalToOne) {
       auto c = near_contact_config_for(base / name);
       c["solver"]["subdomain_size"] = subdomain_size;
       c["run"]["strain"] = 0.3;
-      testing::write_text(base / (name + ".json"), c.dump());
-      std::string command = "env -u OMP_THREAD_LIMIT " LUBDYN_EXECUTABLE " run --quiet --threads ";
-      command += std::to_string(threads) + " " + (base / (name + ".json")).string() + " > /dev/null 2>&1";
-      ASSERT_EQ(std::system(command.c_str()), 0) << command;
+      ASSERT_NO_FATAL_FAILURE(run_on_threads(c, base / (name + ".json"), threads));
     }
     const fs::path one = base / run_name(subdomain_size, 1), two = base / run_name(subdomain_size, 2);
     expect_same_datasets(one, two, {"/particles/all/position/value", "/particles/all/velocity/value",
@@ -213,7 +218,8 @@ TEST(Threads, NearContactCgOnTwoThreadsIsBitwiseIdenticalToOne) {
 TEST(Threads, SharedAssemblyOnTwoThreadsIsBitwiseIdenticalToOne) {
   const fs::path base = testing::scratch_directory("threads-assembly");
   for (int threads : {1, 2}) {
-    const std::string name = "t" + std::to_string(threads);
+    std::string name = "t";  // appended, as above: GCC 12 warns (-Wrestrict) on "t" + std::string
+    name += std::to_string(threads);
     auto c = near_contact_config_for(base / name);
     c["particles"]["box_length"] = 15.5;
     c["solver"]["subdomain_size"] = 100;
@@ -222,10 +228,7 @@ TEST(Threads, SharedAssemblyOnTwoThreadsIsBitwiseIdenticalToOne) {
     c["run"]["warmup_strain"] = 0.02;
     c["run"]["strain"] = 0.04;
     c["run"]["sample_interval"] = 0.01;
-    testing::write_text(base / (name + ".json"), c.dump());
-    std::string command = "env -u OMP_THREAD_LIMIT " LUBDYN_EXECUTABLE " run --quiet --threads ";
-    command += std::to_string(threads) + " " + (base / (name + ".json")).string() + " > /dev/null 2>&1";
-    ASSERT_EQ(std::system(command.c_str()), 0) << command;
+    ASSERT_NO_FATAL_FAILURE(run_on_threads(c, base / (name + ".json"), threads));
   }
   const auto j1 = read_summary(base / "t1");
   ASSERT_GE(j1.at("N").get<int>(), 256) << "below the threaded assembly's threshold";
