@@ -85,6 +85,23 @@ void BM_ResistanceAssembly(benchmark::State& state) {
 }
 BENCHMARK(BM_ResistanceAssembly)->Unit(benchmark::kMillisecond);
 
+// One product y = A x with the assembled matrix (CG makes one per iteration).
+void BM_ResistanceProduct(benchmark::State& state) {
+  model::SuspensionModel m(box(), particles(), parameters({}));
+  const auto& x = saved_state();
+  m.initialize_contacts(kStrain, x.data());
+  m.assemble(kStrain, x.data());
+  const auto& a = m.resistance();
+  const Eigen::VectorXd v = Eigen::VectorXd::LinSpaced(a.matrix().rows(), -1.0, 1.0);
+  Eigen::VectorXd y(v.size());
+  for (auto _ : state) {
+    a.multiply(v, y);
+    benchmark::DoNotOptimize(y.data());
+  }
+  state.counters["nonzeros"] = static_cast<double>(a.matrix().nonZeros());
+}
+BENCHMARK(BM_ResistanceProduct)->Unit(benchmark::kMicrosecond);
+
 // One mobility solve at the state one step after the saved one, warm started (for CG) from
 // the solution at the saved state, as in a run.
 void BM_MobilitySolve(benchmark::State& state) {

@@ -47,6 +47,54 @@ std::vector<double> stiff_test_system(double l) {
 // gives λ_min ≥ 1; the squeeze mode of the h = 1e-5 pair gives λ_max ≈ 1/(2h) = 5e4, doubled
 // for the other pairs of the same spheres). CG runs to ‖r‖/‖b‖ = 1e-13, hence 1e-8 relative
 // (2-norm); the direct solvers are bounded by κ × 1e-16 × a few, so 1e-10.
+// The block storage of ResistanceMatrix against a dense matrix built here from the same
+// blocks: matrix(), the block accessors and the product. Blocks are not symmetric, so a
+// block stored or read transposed shows; pair (1, 2) is in the pattern but never written
+// (outside h_c), and pair (0, 3) is written through the block-column interface, so a
+// product that skipped a written block, or read another's, fails. Tolerance: each entry of
+// the product sums up to 18 terms of order 1 in another order than Eigen's dense product,
+// a few ulps of the largest row sum.
+TEST(ResistanceMatrix, BlockStorageAndProductMatchDenseMatrix) {
+  const std::vector<geometry::NeighbourPair> pairs = {{0, 1}, {1, 2}, {0, 3}, {2, 3}};
+  mobility::ResistanceMatrix a;
+  a.set_pattern(4, pairs);
+  a.reset_to_drag();
+  Eigen::MatrixXd dense = Eigen::MatrixXd::Zero(24, 24);
+  for (int p = 0; p < 4; ++p) dense.block<6, 6>(6 * p, 6 * p).diagonal() << 1, 1, 1, 4.0 / 3, 4.0 / 3, 4.0 / 3;
+  std::srand(11);
+  const auto symmetric = [] { const Mat6 m = Mat6::Random(); return Mat6(m + m.transpose()); };
+  for (std::size_t k : {std::size_t{0}, std::size_t{3}}) {  // pair by pair
+    const int i = pairs[k].i, j = pairs[k].j;
+    const Mat6 aa = symmetric(), bb = symmetric(), ab = Mat6::Random();
+    a.add_pair(k, aa, ab, ab.transpose(), bb, 0.1);
+    dense.block<6, 6>(6 * i, 6 * i) += aa;
+    dense.block<6, 6>(6 * j, 6 * j) += bb;
+    dense.block<6, 6>(6 * i, 6 * j) += ab;
+    dense.block<6, 6>(6 * j, 6 * i) += ab.transpose();
+  }
+  {  // pair (0, 3) block column by block column, as the threaded assembly does
+    const Mat6 aa = symmetric(), bb = symmetric(), ab = Mat6::Random();
+    a.add_diagonal(0, aa);
+    a.add_pair_block_in_column(2, 0, ab.transpose());  // block (3, 0) of column 0
+    a.set_pair_gap(2, 0.2);
+    a.add_diagonal(3, bb);
+    a.add_pair_block_in_column(2, 3, ab);  // block (0, 3) of column 3
+    dense.block<6, 6>(0, 0) += aa;
+    dense.block<6, 6>(18, 18) += bb;
+    dense.block<6, 6>(0, 18) += ab;
+    dense.block<6, 6>(18, 0) += ab.transpose();
+  }
+  EXPECT_EQ(Eigen::MatrixXd(a.matrix()), dense);
+  for (int p = 0; p < 4; ++p) EXPECT_EQ(a.diagonal_block(p), Mat6(dense.block<6, 6>(6 * p, 6 * p)));
+  for (std::size_t k = 0; k < pairs.size(); ++k)
+    EXPECT_EQ(a.lower_pair_block(k), Mat6(dense.block<6, 6>(6 * pairs[k].j, 6 * pairs[k].i))) << "pair " << k;
+  const Eigen::VectorXd x = Eigen::VectorXd::Random(24);
+  Eigen::VectorXd y(24);
+  a.multiply(x, y);
+  const double largest_row_sum = dense.cwiseAbs().rowwise().sum().maxCoeff();
+  EXPECT_LT((y - dense * x).lpNorm<Eigen::Infinity>(), 1e-14 * largest_row_sum);
+}
+
 TEST(Solvers, CholmodKluAndCgAgreeOnManyBodySystem) {
   const double l = 10.0;
   const auto x = stiff_test_system(l);

@@ -19,14 +19,37 @@ void ResistanceMatrix::set_pattern(int particles, std::span<const geometry::Neig
   }
   for (auto& rows : rows_of_column) std::sort(rows.begin(), rows.end());
 
-  const int dim = 6 * particles;
-  std::int64_t nnz = 0;
-  for (const auto& rows : rows_of_column) nnz += 36 * static_cast<std::int64_t>(rows.size());
+  block_rows_start_.assign(static_cast<std::size_t>(particles) + 1, 0);
+  block_rows_.clear();
+  for (int column_block = 0; column_block < particles; ++column_block) {
+    const auto& rows = rows_of_column[column_block];
+    block_rows_.insert(block_rows_.end(), rows.begin(), rows.end());
+    block_rows_start_[static_cast<std::size_t>(column_block) + 1] = static_cast<int>(block_rows_.size());
+  }
+  block_values_.assign(36 * block_rows_.size(), 0.0);
 
-  matrix_ = SparseMatrix(dim, dim);
-  matrix_.resizeNonZeros(static_cast<Eigen::Index>(nnz));
-  int* outer = matrix_.outerIndexPtr();
-  int* inner = matrix_.innerIndexPtr();
+  // The index of block (row_block, column_block) in block_rows_ order.
+  auto block_index = [&](int row_block, int column_block) {
+    const auto& rows = rows_of_column[column_block];
+    const auto it = std::lower_bound(rows.begin(), rows.end(), row_block);
+    return block_rows_start_[static_cast<std::size_t>(column_block)] + static_cast<int>(it - rows.begin());
+  };
+  diagonal_block_.resize(particles);
+  for (int p = 0; p < particles; ++p) diagonal_block_[p] = block_index(p, p);
+  pair_block_ij_.resize(pairs_.size());
+  pair_block_ji_.resize(pairs_.size());
+  for (std::size_t k = 0; k < pairs_.size(); ++k) {
+    pair_block_ij_[k] = block_index(pairs_[k].i, pairs_[k].j);
+    pair_block_ji_[k] = block_index(pairs_[k].j, pairs_[k].i);
+  }
+
+  // The compressed-column copy for the direct solvers: same pattern, scalar entries.
+  const int dim = 6 * particles;
+  const std::int64_t nnz = 36 * static_cast<std::int64_t>(block_rows_.size());
+  csc_ = SparseMatrix(dim, dim);
+  csc_.resizeNonZeros(static_cast<Eigen::Index>(nnz));
+  int* outer = csc_.outerIndexPtr();
+  int* inner = csc_.innerIndexPtr();
   int position = 0;
   for (int column_block = 0; column_block < particles; ++column_block) {
     const auto& rows = rows_of_column[column_block];
@@ -37,28 +60,22 @@ void ResistanceMatrix::set_pattern(int particles, std::span<const geometry::Neig
     }
   }
   outer[dim] = position;
-  block_rows_start_.assign(static_cast<std::size_t>(particles) + 1, 0);
-  block_rows_.clear();
-  for (int column_block = 0; column_block < particles; ++column_block) {
-    const auto& rows = rows_of_column[column_block];
-    block_rows_.insert(block_rows_.end(), rows.begin(), rows.end());
-    block_rows_start_[static_cast<std::size_t>(column_block) + 1] = static_cast<int>(block_rows_.size());
-  }
-
-  auto offset_in_column = [&](int row_block, int column_block) {
-    const auto& rows = rows_of_column[column_block];
-    const auto it = std::lower_bound(rows.begin(), rows.end(), row_block);
-    return 6 * static_cast<int>(it - rows.begin());
-  };
-  diagonal_offset_.resize(particles);
-  for (int p = 0; p < particles; ++p) diagonal_offset_[p] = offset_in_column(p, p);
-  pair_offset_ij_.resize(pairs_.size());
-  pair_offset_ji_.resize(pairs_.size());
-  for (std::size_t k = 0; k < pairs_.size(); ++k) {
-    pair_offset_ij_[k] = offset_in_column(pairs_[k].i, pairs_[k].j);
-    pair_offset_ji_[k] = offset_in_column(pairs_[k].j, pairs_[k].i);
-  }
   ++pattern_version_;
+}
+
+const SparseMatrix& ResistanceMatrix::matrix() const {
+  const int* outer = csc_.outerIndexPtr();
+  double* values = csc_.valuePtr();
+  for (int column_block = 0; column_block < particles_; ++column_block) {
+    const int first = block_rows_start_[static_cast<std::size_t>(column_block)];
+    const int blocks = block_rows_start_[static_cast<std::size_t>(column_block) + 1] - first;
+    for (int c = 0; c < 6; ++c) {
+      double* column = values + outer[6 * column_block + c];
+      for (int b = 0; b < blocks; ++b)
+        for (int r = 0; r < 6; ++r) column[6 * b + r] = block_values_[36 * static_cast<std::size_t>(first + b) + 6 * r + c];
+    }
+  }
+  return csc_;
 }
 
 void ResistanceMatrix::multiply(const Eigen::VectorXd& x, Eigen::VectorXd& y) const {
@@ -67,8 +84,6 @@ void ResistanceMatrix::multiply(const Eigen::VectorXd& x, Eigen::VectorXd& y) co
 }
 
 void ResistanceMatrix::multiply_in_team(const Eigen::VectorXd& x, Eigen::VectorXd& y) const {
-  const int* outer = matrix_.outerIndexPtr();
-  const double* values = matrix_.valuePtr();
   const double* xv = x.data();
   double* yv = y.data();
 #pragma omp for schedule(static)
@@ -76,71 +91,63 @@ void ResistanceMatrix::multiply_in_team(const Eigen::VectorXd& x, Eigen::VectorX
     const int first = block_rows_start_[static_cast<std::size_t>(column_block)];
     const int blocks = block_rows_start_[static_cast<std::size_t>(column_block) + 1] - first;
     const int* rows = block_rows_.data() + first;
-    for (int c = 0; c < 6; ++c) {
-      // One pass along the stored column; six partial sums, one per row within a block, so
-      // that the additions do not wait on each other; summed in a fixed order at the end.
-      const double* column = values + outer[6 * column_block + c];
-      double partial[6] = {0.0, 0.0, 0.0, 0.0, 0.0, 0.0};
-      for (int b = 0; b < blocks; ++b) {
-        const double* xb = xv + 6 * rows[b];
-        for (int r = 0; r < 6; ++r) partial[r] += column[6 * b + r] * xb[r];
-      }
-      yv[6 * column_block + c] = ((partial[0] + partial[1]) + (partial[2] + partial[3])) + (partial[4] + partial[5]);
+    const double* entries = block_values_.data() + 36 * static_cast<std::size_t>(first);
+    // (A x)_J = Σ_I A_IJᵀ x_I (A is symmetric), and A_IJ is stored row by row, so A_IJᵀ x_I
+    // is six scaled copies of contiguous rows, read in one stream along the block column; two
+    // accumulators (even and odd rows) so that the additions of a block do not wait on each
+    // other. The zero blocks of pairs beyond h_c are read too: skipping them (a quarter of the
+    // blocks) was slower, 1.5× at N = 859 and more at N = 4000, where the gaps in the stream
+    // defeat the prefetcher (PERFORMANCE.md).
+    using Row = Eigen::Map<const Vec6>;
+    Vec6 even = Vec6::Zero(), odd = Vec6::Zero();
+    for (int b = 0; b < blocks; ++b, entries += 36) {
+      const double* xb = xv + 6 * rows[b];
+      even += (xb[0] * Row(entries) + xb[2] * Row(entries + 12)) + xb[4] * Row(entries + 24);
+      odd += (xb[1] * Row(entries + 6) + xb[3] * Row(entries + 18)) + xb[5] * Row(entries + 30);
     }
+    Eigen::Map<Vec6>(yv + 6 * column_block) = even + odd;
   }
 }
 
 void ResistanceMatrix::reset_to_drag() {
-  std::fill_n(matrix_.valuePtr(), matrix_.nonZeros(), 0.0);
+  std::fill(block_values_.begin(), block_values_.end(), 0.0);
   std::fill(pair_gap_.begin(), pair_gap_.end(), std::numeric_limits<double>::infinity());
-  const int* outer = matrix_.outerIndexPtr();
-  double* values = matrix_.valuePtr();
-  for (int p = 0; p < particles_; ++p)
-    for (int c = 0; c < 6; ++c)
-      values[outer[6 * p + c] + diagonal_offset_[p] + c] = (c < 3) ? 1.0 : 4.0 / 3.0;
+  for (int p = 0; p < particles_; ++p) put_drag(p);
 }
 
 void ResistanceMatrix::reset_block_column_to_drag(int p) {
-  const int* outer = matrix_.outerIndexPtr();
-  double* values = matrix_.valuePtr();
-  std::fill(values + outer[6 * p], values + outer[6 * p + 6], 0.0);
-  for (int c = 0; c < 6; ++c) values[outer[6 * p + c] + diagonal_offset_[p] + c] = (c < 3) ? 1.0 : 4.0 / 3.0;
+  const auto first = 36 * static_cast<std::size_t>(block_rows_start_[static_cast<std::size_t>(p)]);
+  const auto last = 36 * static_cast<std::size_t>(block_rows_start_[static_cast<std::size_t>(p) + 1]);
+  std::fill(block_values_.begin() + static_cast<std::ptrdiff_t>(first), block_values_.begin() + static_cast<std::ptrdiff_t>(last), 0.0);
+  put_drag(p);
 }
 
-void ResistanceMatrix::add_block(int column_block, int block_offset, const Mat6& block) {
-  const int* outer = matrix_.outerIndexPtr();
-  double* values = matrix_.valuePtr();
-  for (int c = 0; c < 6; ++c) {
-    double* column = values + outer[6 * column_block + c] + block_offset;
-    for (int r = 0; r < 6; ++r) column[r] += block(r, c);
-  }
+void ResistanceMatrix::put_drag(int p) {
+  double* d = block_values_.data() + 36 * static_cast<std::size_t>(diagonal_block_[p]);
+  for (int c = 0; c < 6; ++c) d[7 * c] = (c < 3) ? 1.0 : 4.0 / 3.0;
 }
 
-Mat6 ResistanceMatrix::block_at(int column_block, int block_offset) const {
-  const int* outer = matrix_.outerIndexPtr();
-  const double* values = matrix_.valuePtr();
-  Mat6 block;
-  for (int c = 0; c < 6; ++c) {
-    const double* column = values + outer[6 * column_block + c] + block_offset;
-    for (int r = 0; r < 6; ++r) block(r, c) = column[r];
-  }
-  return block;
+void ResistanceMatrix::add_block(int block, const Mat6& values) {
+  // Stored row by row: the column-major map of the stored 36 values is the block's transpose.
+  Eigen::Map<Mat6>(block_values_.data() + 36 * static_cast<std::size_t>(block)) += values.transpose();
 }
 
-Mat6 ResistanceMatrix::diagonal_block(int p) const { return block_at(p, diagonal_offset_[p]); }
-
-Mat6 ResistanceMatrix::lower_pair_block(std::size_t k) const {
-  return block_at(pairs_[k].i, pair_offset_ji_[k]);
+Mat6 ResistanceMatrix::block_at(int block) const {
+  return Eigen::Map<const Mat6>(block_values_.data() + 36 * static_cast<std::size_t>(block)).transpose();
 }
+
+Mat6 ResistanceMatrix::diagonal_block(int p) const { return block_at(diagonal_block_[p]); }
+
+Mat6 ResistanceMatrix::lower_pair_block(std::size_t k) const { return block_at(pair_block_ji_[k]); }
 
 void ResistanceMatrix::add_pair(std::size_t k, const Mat6& aa, const Mat6& ab, const Mat6& ba,
                                 const Mat6& bb, double gap) {
   const auto& pr = pairs_[k];
   pair_gap_[k] = gap;
-  add_block(pr.i, diagonal_offset_[pr.i], aa);
-  add_block(pr.j, pair_offset_ij_[k], ab);
-  add_block(pr.i, pair_offset_ji_[k], ba);
-  add_block(pr.j, diagonal_offset_[pr.j], bb);
+  add_block(diagonal_block_[pr.i], aa);
+  add_block(pair_block_ij_[k], ab);
+  add_block(pair_block_ji_[k], ba);
+  add_block(diagonal_block_[pr.j], bb);
 }
 
 }  // namespace lubdyn::mobility

@@ -7,8 +7,11 @@
 // analysis) therefore changes only when the neighbour list is rebuilt, not every time a pair
 // crosses h = h_c (PERF.md: LF_DEM spends ~40% of its time re-analysing).
 //
-// Storage: compressed sparse column, both triangles, sorted row indices — the layout that
-// CHOLMOD (viewed as stype = −1, which ignores the upper part), KLU and Eigen all accept.
+// Storage: both triangles, block by block — each 6×6 block's 36 values contiguous, row by
+// row, the blocks of a block column in ascending row order — so that the product and the
+// assembly read and write whole blocks. matrix() copies the values into the
+// compressed-sparse-column form (sorted row indices) that CHOLMOD (viewed as stype = −1,
+// which ignores the upper part), KLU and Eigen accept.
 #include <cstdint>
 #include <span>
 #include <vector>
@@ -42,9 +45,9 @@ class ResistanceMatrix {
   /// add to the diagonal block (p, p); add to pair k's block in block column p — (j, i) when
   /// p = i, (i, j) when p = j; and set pair k's gap (+∞ outside h_c).
   void reset_block_column_to_drag(int particle);
-  void add_diagonal(int particle, const Mat6& block) { add_block(particle, diagonal_offset_[particle], block); }
+  void add_diagonal(int particle, const Mat6& block) { add_block(diagonal_block_[particle], block); }
   void add_pair_block_in_column(std::size_t pair_index, int particle, const Mat6& block) {
-    add_block(particle, particle == pairs_[pair_index].i ? pair_offset_ji_[pair_index] : pair_offset_ij_[pair_index], block);
+    add_block(particle == pairs_[pair_index].i ? pair_block_ji_[pair_index] : pair_block_ij_[pair_index], block);
   }
   void set_pair_gap(std::size_t pair_index, double gap) { pair_gap_[pair_index] = gap; }
 
@@ -56,12 +59,13 @@ class ResistanceMatrix {
   Mat6 diagonal_block(int particle) const;
   Mat6 lower_pair_block(std::size_t pair_index) const;
 
-  const SparseMatrix& matrix() const { return matrix_; }
+  /// The values in compressed-sparse-column form, copied from the blocks at each call (a
+  /// few tenths of a millisecond at N = 859; for the direct solvers and Eigen's CG, once per
+  /// solve). Not to be called by two threads at once.
+  const SparseMatrix& matrix() const;
   /// y = A x (y sized by the caller), split over the OpenMP threads. A is symmetric, so the
-  /// six rows of particle J are the dot products of its block column with x: each thread
-  /// writes its own rows, and each sum runs in one fixed order whatever the thread count.
-  /// The block structure replaces the per-entry row indices (a third less memory traffic)
-  /// and gives each dot product six independent partial sums.
+  /// six rows of particle J come from its block column alone: each thread writes its own
+  /// rows, and each sum runs in one fixed order whatever the thread count.
   void multiply(const Eigen::VectorXd& x, Eigen::VectorXd& y) const;
   /// The same, called by every thread of an enclosing parallel region (an `omp for` with its
   /// closing barrier; outside a parallel region it runs on the calling thread alone).
@@ -71,18 +75,18 @@ class ResistanceMatrix {
   std::int64_t pattern_version() const { return pattern_version_; }
 
  private:
-  // Offset of block (row block I, column block J) in column 6J of the value array:
-  // value index of entry (6I + r, 6J + c) is column_start(6J + c) + block_offset + r.
-  void add_block(int column_block, int block_offset, const Mat6& block);
-  Mat6 block_at(int column_block, int block_offset) const;
+  void add_block(int block, const Mat6& values);
+  Mat6 block_at(int block) const;
+  void put_drag(int particle);  // the drag on the diagonal block of a zeroed block column
 
-  SparseMatrix matrix_;
   int particles_ = 0;
   std::vector<int> block_rows_start_;    // CSR over block columns: their row blocks, ascending
   std::vector<int> block_rows_;
-  std::vector<int> diagonal_offset_;     // per particle
-  std::vector<int> pair_offset_ij_;      // block (i, j) in column block j
-  std::vector<int> pair_offset_ji_;      // block (j, i) in column block i
+  std::vector<double> block_values_;     // 36 per block, in block_rows_ order
+  std::vector<int> diagonal_block_;      // per particle: index of its block (p, p)
+  std::vector<int> pair_block_ij_;       // per pair: index of block (i, j), in column block j
+  std::vector<int> pair_block_ji_;       // per pair: index of block (j, i), in column block i
+  mutable SparseMatrix csc_;             // matrix(): the pattern, values copied per call
   std::vector<geometry::NeighbourPair> pairs_;
   std::vector<double> pair_gap_;
   std::int64_t pattern_version_ = 0;
