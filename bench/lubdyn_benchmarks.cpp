@@ -92,7 +92,7 @@ void BM_ResistanceProduct(benchmark::State& state) {
   m.initialize_contacts(kStrain, x.data());
   m.assemble(kStrain, x.data());
   const auto& a = m.resistance();
-  const Eigen::VectorXd v = Eigen::VectorXd::LinSpaced(a.matrix().rows(), -1.0, 1.0);
+  const Eigen::VectorXd v = Eigen::VectorXd::LinSpaced(6 * a.particles(), -1.0, 1.0);
   Eigen::VectorXd y(v.size());
   for (auto _ : state) {
     a.multiply(v, y);

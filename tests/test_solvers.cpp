@@ -41,12 +41,6 @@ std::vector<double> stiff_test_system(double l) {
   return x;
 }
 
-// φ = 0.4 in a box of 10 (N = 95) after overlap removal: many lubricated pairs, some in
-// contact (Hertz), gaps down to 2(ε − δ) and one pair pushed to h = 1e-5 to stress the
-// conditioning. Bound: ‖x − x*‖/‖x*‖ ≤ κ ‖r‖/‖b‖, with κ = λ_max/λ_min ≤ 1e5 here (drag
-// gives λ_min ≥ 1; the squeeze mode of the h = 1e-5 pair gives λ_max ≈ 1/(2h) = 5e4, doubled
-// for the other pairs of the same spheres). CG runs to ‖r‖/‖b‖ = 1e-13, hence 1e-8 relative
-// (2-norm); the direct solvers are bounded by κ × 1e-16 × a few, so 1e-10.
 // The block storage of ResistanceMatrix against a dense matrix built here from the same
 // blocks: matrix(), the block accessors and the product. Blocks are not symmetric, so a
 // block stored or read transposed shows; pair (1, 2) is in the pattern but never written
@@ -95,6 +89,12 @@ TEST(ResistanceMatrix, BlockStorageAndProductMatchDenseMatrix) {
   EXPECT_LT((y - dense * x).lpNorm<Eigen::Infinity>(), 1e-14 * largest_row_sum);
 }
 
+// φ = 0.4 in a box of 10 (N = 95) after overlap removal: many lubricated pairs, some in
+// contact (Hertz), gaps down to 2(ε − δ) and one pair pushed to h = 1e-5 to stress the
+// conditioning. Bound: ‖x − x*‖/‖x*‖ ≤ κ ‖r‖/‖b‖, with κ = λ_max/λ_min ≤ 1e5 here (drag
+// gives λ_min ≥ 1; the squeeze mode of the h = 1e-5 pair gives λ_max ≈ 1/(2h) = 5e4, doubled
+// for the other pairs of the same spheres). CG runs to ‖r‖/‖b‖ = 1e-13, hence 1e-8 relative
+// (2-norm); the direct solvers are bounded by κ × 1e-16 × a few, so 1e-10.
 TEST(Solvers, CholmodKluAndCgAgreeOnManyBodySystem) {
   const double l = 10.0;
   const auto x = stiff_test_system(l);
