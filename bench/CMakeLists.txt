@@ -6,5 +6,7 @@ target_link_libraries(lubdyn_synthetic_trajectory PRIVATE hdf5::hdf5)
 # Google Benchmark suite (Debian libbenchmark-dev): the pieces of one time step.
 find_package(benchmark REQUIRED)
 add_executable(lubdyn_benchmarks lubdyn_benchmarks.cpp)
-target_link_libraries(lubdyn_benchmarks PRIVATE lubdyn_core benchmark::benchmark)
+target_link_libraries(lubdyn_benchmarks PRIVATE lubdyn_core benchmark::benchmark SuiteSparse::cholmod)
+# The near-contact preconditioner's header is private to src/mobility (as for the tests).
+target_include_directories(lubdyn_benchmarks PRIVATE ${PROJECT_SOURCE_DIR}/src)
 target_compile_definitions(lubdyn_benchmarks PRIVATE LUBDYN_BENCH_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")

@@ -13,6 +13,7 @@
 
 #include "lubdyn/model/suspension_model.hpp"
 #include "lubdyn/simulation/initial_state.hpp"
+#include "mobility/near_contact_preconditioner.hpp"
 
 namespace lubdyn {
 namespace {
@@ -102,6 +103,30 @@ void BM_ResistanceProduct(benchmark::State& state) {
 }
 BENCHMARK(BM_ResistanceProduct)->Unit(benchmark::kMicrosecond);
 
+// One application z = P⁻¹ r of the near-contact preconditioner (coupling gap 0.02), factored
+// at the saved state: arguments the subdomain size (0: one factor) and 0 for the additive
+// Schwarz sum, 1 for the symmetric multiplicative sweep. CG makes one per iteration, so
+// (product + application) × iterations per solve is most of a solve's cost.
+void BM_NearContactApply(benchmark::State& state) {
+  model::SuspensionModel m(box(), particles(), parameters({}));
+  const auto& x = saved_state();
+  m.initialize_contacts(kStrain, x.data());
+  m.assemble(kStrain, x.data());
+  const auto& a = m.resistance();
+  mobility::NearContactPreconditioner p(
+      0.02, static_cast<int>(state.range(0)),
+      state.range(1) ? mobility::SchwarzSweep::multiplicative : mobility::SchwarzSweep::additive);
+  p.update(a);
+  const Eigen::VectorXd r = Eigen::VectorXd::LinSpaced(6 * a.particles(), -1.0, 1.0);
+  Eigen::VectorXd z(r.size());
+  for (auto _ : state) {
+    p.apply(r, z);
+    benchmark::DoNotOptimize(z.data());
+  }
+  state.counters["subdomains"] = p.subdomains();
+}
+BENCHMARK(BM_NearContactApply)->Args({0, 0})->Args({100, 0})->Args({100, 1})->Unit(benchmark::kMicrosecond);
+
 // One mobility solve at the state one step after the saved one, warm started (for CG) from
 // the solution at the saved state, as in a run.
 void BM_MobilitySolve(benchmark::State& state) {
@@ -157,14 +182,23 @@ BENCHMARK(BM_FullStepNearContact)
     ->ArgsProduct({{10, 30, 100, 200, 500}, {6, 10}})
     ->Unit(benchmark::kMillisecond);
 
-// Full steps with the near-contact preconditioner split into subdomains (additive Schwarz):
-// argument the subdomain size in particles (0: one subdomain), coupling gap 0.02, tolerance 1e-6.
+// Full steps with the near-contact preconditioner split into subdomains: arguments the
+// subdomain size in particles (0: one subdomain) and 0 for the additive Schwarz sum, 1 for the
+// multiplicative sweep; coupling gap 0.02, tolerance 1e-6.
 void BM_FullStepSubdomains(benchmark::State& state) {
   auto options = solver_from_index(5);
   options.subdomain_size = static_cast<int>(state.range(0));
+  if (state.range(1)) options.schwarz = mobility::SchwarzSweep::multiplicative;
   run_full_steps(state, options);
 }
-BENCHMARK(BM_FullStepSubdomains)->Arg(0)->Arg(100)->Arg(250)->Arg(500)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_FullStepSubdomains)
+    ->Args({0, 0})
+    ->Args({100, 0})
+    ->Args({100, 1})
+    ->Args({250, 0})
+    ->Args({250, 1})
+    ->Args({500, 0})
+    ->Unit(benchmark::kMillisecond);
 
 // A full step per solver setting.
 void BM_FullStep(benchmark::State& state) {

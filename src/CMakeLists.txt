@@ -12,6 +12,7 @@ add_library(lubdyn_core
   mobility/klu_solver.cpp
   mobility/cg_solver.cpp
   mobility/near_contact_preconditioner.cpp
+  mobility/block_triangular_solve.cpp
   mobility/subdomain_partition.cpp
   mobility/mobility_solver.cpp
   mobility/threading.cpp

@@ -6,6 +6,7 @@ add_executable(lubdyn_unit_tests
   test_contact.cpp
   test_solvers.cpp
   test_subdomains.cpp
+  test_block_solve.cpp
   test_adams_bashforth.cpp
   test_cvode.cpp
   test_config.cpp

@@ -121,6 +121,15 @@ TEST(Config, KeysOfTheOtherIntegratorOrSolverAreRefused) {
   json k = valid_run();
   k["solver"] = {{"kind", "cg"}, {"preconditioner", "near_contact"}, {"subdomain_size", 2.5}};
   EXPECT_NE(first_error(k).find("solver.subdomain_size"), std::string::npos);
+  json l = valid_run();
+  l["solver"] = {{"kind", "cg"}, {"preconditioner", "near_contact"}, {"schwarz", "multiplicative"}};
+  EXPECT_NE(first_error(l).find("solver.schwarz: only used with solver.subdomain_size > 0"), std::string::npos);
+  json m = valid_run();
+  m["solver"] = {{"kind", "cg"}, {"preconditioner", "near_contact"}, {"subdomain_size", 100}, {"schwarz", "gauss"}};
+  EXPECT_NE(first_error(m).find("solver.schwarz"), std::string::npos);
+  json o = valid_run();
+  o["solver"] = {{"kind", "cholmod"}, {"schwarz", "additive"}};
+  EXPECT_NE(first_error(o).find("solver.schwarz: only used with solver.kind = \"cg\""), std::string::npos);
 }
 
 TEST(Config, MissingRequiredKeyAndBothCountAndFraction) {

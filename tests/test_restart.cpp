@@ -182,25 +182,29 @@ void run_on_threads(const nlohmann::json& config, const fs::path& path, int thre
 // partition and the fixed chunks of the dot products, never by the thread count
 // (near_contact_preconditioner.hpp, team_sum.hpp; this test fails when the chunk sums are
 // added in another order on two threads). Subdomains of 25 split these ~100 particles into
-// several; 0 is the one-factor default.
+// several, summed additively or swept multiplicatively (colour by colour, the subdomains of a
+// colour over the threads); 0 is the one-factor default.
 TEST(Threads, NearContactCgOnTwoThreadsIsBitwiseIdenticalToOne) {
   const fs::path base = testing::scratch_directory("threads");
-  const auto run_name = [](int subdomain_size, int threads) {
+  const auto run_name = [](int subdomain_size, const std::string& schwarz, int threads) {
     std::string name = "s";  // built by appending: GCC 12 warns (-Wrestrict) on "s" + std::string
     name += std::to_string(subdomain_size);
+    name += schwarz;
     name += "-t";
     name += std::to_string(threads);
     return name;
   };
-  for (int subdomain_size : {25, 0}) {
+  const std::pair<int, std::string> cases[] = {{25, "additive"}, {25, "multiplicative"}, {0, ""}};
+  for (const auto& [subdomain_size, schwarz] : cases) {
     for (int threads : {1, 2}) {
-      const std::string name = run_name(subdomain_size, threads);
+      const std::string name = run_name(subdomain_size, schwarz, threads);
       auto c = near_contact_config_for(base / name);
       c["solver"]["subdomain_size"] = subdomain_size;
+      if (!schwarz.empty()) c["solver"]["schwarz"] = schwarz;
       c["run"]["strain"] = 0.3;
       ASSERT_NO_FATAL_FAILURE(run_on_threads(c, base / (name + ".json"), threads));
     }
-    const fs::path one = base / run_name(subdomain_size, 1), two = base / run_name(subdomain_size, 2);
+    const fs::path one = base / run_name(subdomain_size, schwarz, 1), two = base / run_name(subdomain_size, schwarz, 2);
     expect_same_datasets(one, two, {"/particles/all/position/value", "/particles/all/velocity/value",
                                     "/particles/all/angular_velocity/value"});
     const auto j1 = read_summary(one), j2 = read_summary(two);

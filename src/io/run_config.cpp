@@ -76,13 +76,19 @@ void read_common(ConfigReader& r, CommonConfig& c, const std::string& default_ou
       c.model.solver.coupling_gap = r.number("solver", "coupling_gap", 0.02, Range::open(0.0, 1.0));
       c.model.solver.subdomain_size =
           static_cast<int>(r.integer("solver", "subdomain_size", 0, Range::closed(0, 1e9)));
+      if (c.model.solver.subdomain_size > 0)
+        c.model.solver.schwarz = r.choice("solver", "schwarz", "additive", {"additive", "multiplicative"}) == "multiplicative"
+                                     ? mobility::SchwarzSweep::multiplicative
+                                     : mobility::SchwarzSweep::additive;
+      else
+        r.reject_if_present("solver", "schwarz", "only used with solver.subdomain_size > 0");
     } else {
-      for (const char* k : {"coupling_gap", "subdomain_size"})
+      for (const char* k : {"coupling_gap", "subdomain_size", "schwarz"})
         r.reject_if_present("solver", k, "only used with solver.preconditioner = \"near_contact\"");
     }
   } else {
     c.model.solver.kind = solver == "klu" ? mobility::SolverKind::klu : mobility::SolverKind::cholmod;
-    for (const char* k : {"tolerance", "max_iterations", "fallback", "preconditioner", "coupling_gap", "subdomain_size"})
+    for (const char* k : {"tolerance", "max_iterations", "fallback", "preconditioner", "coupling_gap", "subdomain_size", "schwarz"})
       r.reject_if_present("solver", k, "only used with solver.kind = \"cg\"");
   }
 

@@ -109,8 +109,9 @@ class CgSolver final : public MobilitySolver {
 
 class NearContactCgSolver final : public MobilitySolver {
  public:
-  NearContactCgSolver(double tolerance, int max_iterations, double coupling_gap, int subdomain_size)
-      : tolerance_(tolerance), max_iterations_(max_iterations), preconditioner_(coupling_gap, subdomain_size) {}
+  NearContactCgSolver(double tolerance, int max_iterations, double coupling_gap, int subdomain_size,
+                      SchwarzSweep schwarz)
+      : tolerance_(tolerance), max_iterations_(max_iterations), preconditioner_(coupling_gap, subdomain_size, schwarz) {}
   std::string name() const override { return "cg"; }
   void forget_history() override {
     preconditioner_.reset();
@@ -255,8 +256,9 @@ class NearContactCgSolver final : public MobilitySolver {
 }  // namespace
 
 std::unique_ptr<MobilitySolver> make_near_contact_cg_solver(double tolerance, int max_iterations,
-                                                            double coupling_gap, int subdomain_size) {
-  return std::make_unique<NearContactCgSolver>(tolerance, max_iterations, coupling_gap, subdomain_size);
+                                                            double coupling_gap, int subdomain_size,
+                                                            SchwarzSweep schwarz) {
+  return std::make_unique<NearContactCgSolver>(tolerance, max_iterations, coupling_gap, subdomain_size, schwarz);
 }
 
 std::unique_ptr<MobilitySolver> make_cg_solver(double tolerance, int max_iterations) {

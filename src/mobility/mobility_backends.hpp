@@ -7,5 +7,6 @@ std::unique_ptr<MobilitySolver> make_cholmod_solver();
 std::unique_ptr<MobilitySolver> make_klu_solver();
 std::unique_ptr<MobilitySolver> make_cg_solver(double tolerance, int max_iterations);
 std::unique_ptr<MobilitySolver> make_near_contact_cg_solver(double tolerance, int max_iterations,
-                                                            double coupling_gap, int subdomain_size);
+                                                            double coupling_gap, int subdomain_size,
+                                                            SchwarzSweep schwarz);
 }  // namespace lubdyn::mobility

@@ -11,7 +11,7 @@ std::unique_ptr<MobilitySolver> make_mobility_solver(const SolverOptions& option
     case SolverKind::cg:
       if (options.cg_preconditioner == CgPreconditioner::near_contact)
         return make_near_contact_cg_solver(options.cg_tolerance, options.cg_max_iterations,
-                                           options.coupling_gap, options.subdomain_size);
+                                           options.coupling_gap, options.subdomain_size, options.schwarz);
       return make_cg_solver(options.cg_tolerance, options.cg_max_iterations);
   }
   throw std::invalid_argument("unknown solver kind");

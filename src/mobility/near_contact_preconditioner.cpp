@@ -40,8 +40,8 @@ int for_each_subdomain(const std::vector<int>& schedule, Body body) {
 
 }  // namespace
 
-NearContactPreconditioner::NearContactPreconditioner(double coupling_gap, int subdomain_size)
-    : coupling_gap_(coupling_gap), subdomain_size_(subdomain_size) {}
+NearContactPreconditioner::NearContactPreconditioner(double coupling_gap, int subdomain_size, SchwarzSweep schwarz)
+    : coupling_gap_(coupling_gap), subdomain_size_(subdomain_size), schwarz_(schwarz) {}
 
 NearContactPreconditioner::~NearContactPreconditioner() { release(); }
 
@@ -64,6 +64,8 @@ NearContactPreconditioner::Subdomain::~Subdomain() {
 void NearContactPreconditioner::release() {
   subdomains_.clear();
   schedule_.clear();
+  sweep_.clear();
+  colour_start_.clear();
 }
 
 bool NearContactPreconditioner::pattern_is_stale(const ResistanceMatrix& a) const {
@@ -123,6 +125,28 @@ void NearContactPreconditioner::build_subdomain_copies(const ResistanceMatrix& a
           const int li = ei - sub.first_copy, lj = ej - sub.first_copy;
           sub.pairs.push_back({std::min(li, lj), std::max(li, lj), k, li > lj});
         }
+  // The coupled pairs cut by a subdomain's boundary (one particle in it, the other not): the
+  // multiplicative sweep carries a subdomain's correction to the residual of their partners.
+  if (schwarz_ == SchwarzSweep::multiplicative && count > 1) {
+    const auto holds = [&copies](int particle, int s) {
+      const auto& list = copies[static_cast<std::size_t>(particle)];
+      return std::any_of(list.begin(), list.end(), [s](const auto& c) { return c.first == s; });
+    };
+    for (std::size_t k : coupled_) {
+      const int i = pairs[k].i, j = pairs[k].j;
+      for (const auto& [s, e] : copies[static_cast<std::size_t>(i)])
+        if (!holds(j, s)) {
+          auto& sub = *subdomains_[static_cast<std::size_t>(s)];
+          sub.cuts.push_back({e - sub.first_copy, j, k, false});
+        }
+      for (const auto& [s, e] : copies[static_cast<std::size_t>(j)])
+        if (!holds(i, s)) {
+          auto& sub = *subdomains_[static_cast<std::size_t>(s)];
+          sub.cuts.push_back({e - sub.first_copy, i, k, true});
+        }
+    }
+    colour_subdomains();
+  }
   // Subdomain factors are simplicial. CHOLMOD makes a factor supernodal when it has enough
   // fill (here from ~150 particles), and a supernodal solve calls BLAS, whose calls Debian's
   // OpenBLAS (pthreads build) serialises on a mutex when two threads make them: at N = 4000,
@@ -131,13 +155,59 @@ void NearContactPreconditioner::build_subdomain_copies(const ResistanceMatrix& a
   // box stays supernodal (half the time of simplicial at N = 4000, and no concurrent calls).
   // The choice does not depend on the thread count, so neither does the answer.
   if (subdomains_.size() > 1)
-    for (auto& sub : subdomains_) sub->common.supernodal = CHOLMOD_SIMPLICIAL;
+    for (auto& sub : subdomains_) {
+      sub->common.supernodal = CHOLMOD_SIMPLICIAL;
+      sub->block_ordering = true;
+    }
   // Largest first, so that the dynamic schedule ends with the small ones.
   schedule_.resize(subdomains_.size());
   for (std::size_t s = 0; s < schedule_.size(); ++s) schedule_[s] = static_cast<int>(s);
   std::stable_sort(schedule_.begin(), schedule_.end(), [this](int x, int y) {
     return subdomains_[static_cast<std::size_t>(x)]->copies > subdomains_[static_cast<std::size_t>(y)]->copies;
   });
+}
+
+void NearContactPreconditioner::colour_subdomains() {
+  // Subdomains s and t conflict when they reach a common particle: one of their copies, or
+  // the outside partner of one of their cut couplings (the particles whose residual a step of
+  // the sweep reads or writes). Greedy colouring in index order: deterministic, and
+  // subdomains grown one after another (neighbours in space) get different colours.
+  const int count = static_cast<int>(subdomains_.size());
+  const int particles = static_cast<int>(copies_start_.size()) - 1;
+  std::vector<std::vector<int>> reaching(static_cast<std::size_t>(particles));
+  for (int s = 0; s < count; ++s) {
+    const Subdomain& sub = *subdomains_[static_cast<std::size_t>(s)];
+    for (int e = 0; e < sub.copies; ++e)
+      reaching[static_cast<std::size_t>(copy_particle_[static_cast<std::size_t>(sub.first_copy + e)])].push_back(s);
+    for (const auto& cut : sub.cuts) reaching[static_cast<std::size_t>(cut.outside)].push_back(s);
+  }
+  std::vector<std::vector<int>> conflicts(static_cast<std::size_t>(count));
+  for (auto& list : reaching) {
+    std::sort(list.begin(), list.end());
+    list.erase(std::unique(list.begin(), list.end()), list.end());
+    for (int s : list)
+      for (int t : list)
+        if (s != t) conflicts[static_cast<std::size_t>(s)].push_back(t);
+  }
+  std::vector<int> colour(static_cast<std::size_t>(count), -1);
+  int colours = 0;
+  for (int s = 0; s < count; ++s) {
+    std::vector<char> taken(static_cast<std::size_t>(colours) + 1, 0);
+    for (int t : conflicts[static_cast<std::size_t>(s)])
+      if (colour[static_cast<std::size_t>(t)] >= 0) taken[static_cast<std::size_t>(colour[static_cast<std::size_t>(t)])] = 1;
+    int c = 0;
+    while (taken[static_cast<std::size_t>(c)]) ++c;
+    colour[static_cast<std::size_t>(s)] = c;
+    colours = std::max(colours, c + 1);
+  }
+  sweep_.clear();
+  colour_start_.assign(1, 0);
+  for (int c = 0; c < colours; ++c) {
+    for (int s = 0; s < count; ++s)
+      if (colour[static_cast<std::size_t>(s)] == c) sweep_.push_back(s);
+    colour_start_.push_back(static_cast<int>(sweep_.size()));
+  }
+  sweep_residual_.resize(6 * static_cast<Eigen::Index>(particles));
 }
 
 bool NearContactPreconditioner::Subdomain::analyse() {
@@ -165,8 +235,44 @@ bool NearContactPreconditioner::Subdomain::analyse() {
         for (int r = 0; r < 6; ++r) rows[position++] = 6 * j + r;
     }
   colp[n] = position;
-  factor = cholmod_analyze(p, &common);
+  if (!block_ordering) {
+    factor = cholmod_analyze(p, &common);
+    return factor != nullptr;
+  }
+  // AMD on the graph of the copies (one node per 6×6 block), expanded to the scalar unknowns
+  // and given to CHOLMOD without postordering, so that L is made of whole 6×6 blocks.
+  cholmod_sparse* graph = cholmod_allocate_sparse(static_cast<size_t>(copies), static_cast<size_t>(copies),
+                                                  static_cast<size_t>(copies) + pairs.size(), 1, 1, -1, CHOLMOD_PATTERN,
+                                                  &common);
+  if (!graph) return false;
+  int* gp = static_cast<int*>(graph->p);
+  int* gi = static_cast<int*>(graph->i);
+  int entries = 0;
+  for (int block = 0; block < copies; ++block) {
+    gp[block] = entries;
+    gi[entries++] = block;
+    for (int j : partners[static_cast<std::size_t>(block)]) gi[entries++] = j;
+  }
+  gp[copies] = entries;
+  std::vector<int> order(static_cast<std::size_t>(copies));
+  const bool ordered = cholmod_amd(graph, nullptr, 0, order.data(), &common);
+  cholmod_free_sparse(&graph, &common);
+  if (!ordered) return false;
+  const std::vector<int> permutation = block_permutation_for(order);
+  common.nmethods = 1;
+  common.method[0].ordering = CHOLMOD_GIVEN;
+  common.postorder = 0;
+  factor = cholmod_analyze_p(p, const_cast<int*>(permutation.data()), nullptr, 0, &common);
+  block_work.resize(n);
   return factor != nullptr;
+}
+
+bool NearContactPreconditioner::Subdomain::solve(const double* b, double* x) noexcept {
+  if (!blocks.empty()) {
+    blocks.solve(b, x, block_work.data());
+    return true;
+  }
+  return workspace.solve(factor, b, x, 6 * static_cast<Eigen::Index>(copies), &common);
 }
 
 void NearContactPreconditioner::build_pattern(const ResistanceMatrix& a) {
@@ -208,10 +314,17 @@ void NearContactPreconditioner::Subdomain::fill_values(const ResistanceMatrix& a
       for (int r = 0; r < 6; ++r) column[r] = b(r, col);
     }
   }
+  for (auto& cut : cuts) {
+    const Mat6 lower = a.lower_pair_block(cut.pair);  // rows j, columns i
+    cut.block = cut.transposed ? Mat6(lower.transpose()) : lower;
+  }
 }
 
 bool NearContactPreconditioner::Subdomain::factorize() {
-  return cholmod_factorize(p, factor, &common) && common.status != CHOLMOD_NOT_POSDEF;
+  if (!cholmod_factorize(p, factor, &common) || common.status == CHOLMOD_NOT_POSDEF) return false;
+  // A factor whose blocks assign() cannot read (it then stays empty) is solved by CHOLMOD.
+  if (block_ordering) blocks.assign(*factor);
+  return true;
 }
 
 void NearContactPreconditioner::update(const ResistanceMatrix& a) {
@@ -243,7 +356,27 @@ void NearContactPreconditioner::apply(const Eigen::VectorXd& r, Eigen::VectorXd&
   throw_if_failed();
 }
 
-bool NearContactPreconditioner::shares_over_threads() const { return shared_over_threads(subdomains_.size()); }
+int NearContactPreconditioner::block_solved_subdomains() const {
+  return static_cast<int>(std::count_if(subdomains_.begin(), subdomains_.end(), [](const auto& s) { return !s->blocks.empty(); }));
+}
+
+std::vector<std::vector<int>> NearContactPreconditioner::sweep_colours() const {
+  std::vector<std::vector<int>> colours;
+  for (std::size_t c = 0; c + 1 < colour_start_.size(); ++c)
+    colours.emplace_back(sweep_.begin() + colour_start_[c], sweep_.begin() + colour_start_[c + 1]);
+  return colours;
+}
+
+bool NearContactPreconditioner::shares_over_threads() const {
+  if (!shared_over_threads(subdomains_.size())) return false;
+  if (schwarz_ == SchwarzSweep::additive || identity_copies_) return true;
+  // A sweep whose colours each hold one subdomain (N = 859 with subdomains of 100: all nine
+  // touch each other) is serial: a team would only wait at its barriers (0.73× the speed on
+  // two threads, PERFORMANCE.md).
+  for (std::size_t c = 0; c + 1 < colour_start_.size(); ++c)
+    if (colour_start_[c + 1] - colour_start_[c] > 1) return true;
+  return false;
+}
 
 void NearContactPreconditioner::throw_if_failed() const {
   if (failed_subdomain_ >= 0)
@@ -261,6 +394,7 @@ bool NearContactPreconditioner::apply_in_team(const Eigen::VectorXd& r, Eigen::V
     }
     return failed_subdomain_ < 0;
   }
+  if (schwarz_ == SchwarzSweep::multiplicative) return apply_multiplicative_in_team(r, z);
   // Additive Schwarz: z = Σ_s R_sᵀ P_s⁻¹ R_s r, the subdomains shared out over the threads.
   const int copies = static_cast<int>(copy_particle_.size());
   const int particles = static_cast<int>(copies_start_.size()) - 1;
@@ -272,8 +406,7 @@ bool NearContactPreconditioner::apply_in_team(const Eigen::VectorXd& r, Eigen::V
     const int s = schedule_[static_cast<std::size_t>(q)];
     Subdomain& sub = *subdomains_[static_cast<std::size_t>(s)];
     const Eigen::Index offset = 6 * static_cast<Eigen::Index>(sub.first_copy);
-    if (!sub.workspace.solve(sub.factor, copy_rhs_.data() + offset, copy_solution_.data() + offset,
-                             6 * static_cast<Eigen::Index>(sub.copies), &sub.common)) {
+    if (!sub.solve(copy_rhs_.data() + offset, copy_solution_.data() + offset)) {
 #pragma omp critical(near_contact_failure)
       failed_subdomain_ = std::max(failed_subdomain_, s);
     }
@@ -287,6 +420,46 @@ bool NearContactPreconditioner::apply_in_team(const Eigen::VectorXd& r, Eigen::V
     z.segment<6>(6 * p) = sum;
   }
   return failed_subdomain_ < 0;
+}
+
+bool NearContactPreconditioner::apply_multiplicative_in_team(const Eigen::VectorXd& r, Eigen::VectorXd& z) {
+  // Symmetric multiplicative Schwarz: the colours forward, then back. The last colour is not
+  // repeated: its steps left ρ = 0 on their own particles, so they would add nothing.
+  const int particles = static_cast<int>(copies_start_.size()) - 1;
+#pragma omp for schedule(static)
+  for (int p = 0; p < particles; ++p) {
+    sweep_residual_.segment<6>(6 * p) = r.segment<6>(6 * p);
+    z.segment<6>(6 * p).setZero();
+  }
+  const int colours = static_cast<int>(colour_start_.size()) - 1;
+  for (int pass = 0; pass < 2 * colours - 1; ++pass) {
+    const int c = pass < colours ? pass : 2 * colours - 2 - pass;
+#pragma omp for schedule(dynamic, 1)
+    for (int q = colour_start_[static_cast<std::size_t>(c)]; q < colour_start_[static_cast<std::size_t>(c) + 1]; ++q)
+      solve_on_residual(sweep_[static_cast<std::size_t>(q)], z);
+  }
+  return failed_subdomain_ < 0;
+}
+
+void NearContactPreconditioner::solve_on_residual(int s, Eigen::VectorXd& z) {
+  Subdomain& sub = *subdomains_[static_cast<std::size_t>(s)];
+  const Eigen::Index offset = 6 * static_cast<Eigen::Index>(sub.first_copy);
+  double* rhs = copy_rhs_.data() + offset;
+  const double* solution = copy_solution_.data() + offset;
+  const int* particle = copy_particle_.data() + sub.first_copy;
+  for (int e = 0; e < sub.copies; ++e) Eigen::Map<Vec6>(rhs + 6 * e) = sweep_residual_.segment<6>(6 * particle[e]);
+  if (!sub.solve(rhs, copy_solution_.data() + offset)) {
+#pragma omp critical(near_contact_failure)
+    failed_subdomain_ = std::max(failed_subdomain_, s);
+    return;
+  }
+  // ρ ← ρ − P R_sᵀ δ: on the subdomain's own particles P_s δ = R_s ρ, so ρ there becomes 0.
+  for (int e = 0; e < sub.copies; ++e) {
+    z.segment<6>(6 * particle[e]) += Eigen::Map<const Vec6>(solution + 6 * e);
+    sweep_residual_.segment<6>(6 * particle[e]).setZero();
+  }
+  for (const auto& cut : sub.cuts)
+    sweep_residual_.segment<6>(6 * cut.outside).noalias() -= cut.block * Eigen::Map<const Vec6>(solution + 6 * cut.copy);
 }
 
 }  // namespace lubdyn::mobility

@@ -16,6 +16,18 @@
 // of the block-diagonal diag(P_s) grows linearly with N, and the sum is SPD (each term is PSD
 // and the cores cover every particle). CG pays with more iterations (no coarse space).
 //
+// With schwarz = multiplicative, P⁻¹ is instead replaced by one symmetric multiplicative
+// Schwarz sweep: starting from z = 0 and the residual ρ = r, each subdomain in turn solves
+// P_s δ = R_s ρ, adds R_sᵀ δ to z and updates ρ ← ρ − P R_sᵀ δ (zero on its own particles,
+// the blocks of its cut couplings on their partners outside), forward over the subdomains and
+// back. It is SPD, and with exact subdomain solves its eigenvalues against P lie in (0, 1],
+// so it loses the additive sum's top end (λ_max ≈ the number of subdomains a particle
+// belongs to): at N = 859–4000, κ(P⁻¹A) ≈ 7.6 as for one factor, against 26–38 (PERFORMANCE.md,
+// "Multiplicative Schwarz"), for twice the subdomain solves per application. The subdomains are
+// coloured so that no two of one colour share a particle or a cut coupling's partner; the
+// sweep runs colour by colour (in parallel within a colour), so its result is that of one
+// fixed order whatever the thread count.
+//
 // Each P_s has its own CHOLMOD factor (and cholmod_common), so that the factorisations and the
 // triangular solves of the subdomains run in parallel over the OpenMP threads. The answer does
 // not depend on the thread count: every factor, and the order in which the copies of a particle
@@ -33,14 +45,17 @@
 
 #include <Eigen/Core>
 
+#include "block_triangular_solve.hpp"
 #include "cholmod_solve_workspace.hpp"
+#include "lubdyn/mobility/mobility_solver.hpp"
 #include "lubdyn/mobility/resistance_matrix.hpp"
 
 namespace lubdyn::mobility {
 
 class NearContactPreconditioner {
  public:
-  NearContactPreconditioner(double coupling_gap, int subdomain_size);
+  NearContactPreconditioner(double coupling_gap, int subdomain_size,
+                            SchwarzSweep schwarz = SchwarzSweep::additive);
   ~NearContactPreconditioner();
   NearContactPreconditioner(const NearContactPreconditioner&) = delete;
   NearContactPreconditioner& operator=(const NearContactPreconditioner&) = delete;
@@ -65,9 +80,16 @@ class NearContactPreconditioner {
   void throw_if_failed() const;
   /// Number of subdomains (1 with subdomain_size 0) of the current pattern; 0 before update().
   int subdomains() const { return static_cast<int>(subdomains_.size()); }
+  /// Subdomains whose factor is solved as 6×6 blocks (block_triangular_solve.hpp), the others
+  /// by CHOLMOD: all of them when there are several, none with one factor (supernodal).
+  int block_solved_subdomains() const;
+  /// Multiplicative sweep: its colours in sweep order, each the subdomain indices (ascending)
+  /// solved in parallel; empty for the additive sum or one subdomain.
+  std::vector<std::vector<int>> sweep_colours() const;
   /// Whether apply() shares its work over the OpenMP threads: more than one subdomain and more
-  /// than one thread (one factor stays on the calling thread). Callers that open their own
-  /// team around apply_in_team follow the same rule.
+  /// than one thread (one factor stays on the calling thread), and for the multiplicative
+  /// sweep a colour of more than one subdomain. Callers that open their own team around
+  /// apply_in_team follow the same rule.
   bool shares_over_threads() const;
 
  private:
@@ -79,6 +101,16 @@ class NearContactPreconditioner {
     bool transposed;         // the copy of particle i is `high`
     int slot = 0;            // rank of `high` among column block low's partners
   };
+  // A coupled pair cut by a subdomain's boundary: its copy `copy` (local) of one particle,
+  // and the other particle, outside; `block` = P's block (rows outside, columns copy), set
+  // with P's values at each update() (multiplicative sweep only).
+  struct CutCoupling {
+    int copy;
+    int outside;
+    std::size_t pair;
+    bool transposed;         // the copy is of particle j > i: block = lower_pair_blockᵀ
+    Mat6 block = Mat6::Zero();
+  };
   // One extended subdomain: its blocks are the copies [first_copy, first_copy + copies) of
   // the concatenated copy vector; P_s, its factor and the CHOLMOD state that owns them.
   struct Subdomain {
@@ -89,20 +121,32 @@ class NearContactPreconditioner {
     bool analyse();                 // P_s's pattern from `pairs`, then cholmod_analyze; false: out of memory
     void fill_values(const ResistanceMatrix& a, const int* copy_particle);
     bool factorize();               // false: P_s is not positive definite
+    /// x = P_s⁻¹ b (local copy order), with the block solve when the factor has one.
+    bool solve(const double* b, double* x) noexcept;
     int first_copy = 0, copies = 0;
     std::vector<CopyPair> pairs;
+    std::vector<CutCoupling> cuts;
     cholmod_common common{};
     cholmod_sparse* p = nullptr;    // lower triangle of P_s (stype = −1)
     cholmod_factor* factor = nullptr;
     CholmodSolveWorkspace workspace;
+    // Simplicial subdomain factors: ordered block by block (AMD on the copies' graph), and
+    // solved as 6×6 blocks (block_triangular_solve.hpp).
+    bool block_ordering = false;
+    BlockTriangularSolve blocks;
+    std::vector<double> block_work;
   };
 
   void build_pattern(const ResistanceMatrix& a);
   void build_subdomain_copies(const ResistanceMatrix& a);
+  void colour_subdomains();
+  bool apply_multiplicative_in_team(const Eigen::VectorXd& r, Eigen::VectorXd& z);
+  void solve_on_residual(int s, Eigen::VectorXd& z);  // one step of the multiplicative sweep
   void release();
 
   double coupling_gap_;
   int subdomain_size_;                 // 0: one subdomain
+  SchwarzSweep schwarz_;
   std::vector<std::unique_ptr<Subdomain>> subdomains_;
   std::vector<int> schedule_;          // subdomain indices, largest first (dynamic schedule)
   std::vector<std::size_t> coupled_;   // pair indices of A in P's pattern
@@ -112,6 +156,9 @@ class NearContactPreconditioner {
   std::vector<int> copies_of_particle_;
   bool identity_copies_ = true;        // copy e is particle e (no gather/scatter needed)
   Eigen::VectorXd copy_rhs_, copy_solution_;
+  std::vector<int> sweep_;             // multiplicative: subdomains ordered by colour, then index
+  std::vector<int> colour_start_;      // CSR over colours into sweep_
+  Eigen::VectorXd sweep_residual_;     // multiplicative: ρ
   int failed_subdomain_ = -1;          // highest subdomain whose solve failed in apply_in_team
   std::int64_t pattern_version_ = -1;
 };

@@ -10,11 +10,11 @@
 # measured at different times see the same states). Usage (repository root, after building):
 #   bash validation/bench/n_scaling.sh [OUT=out/n_scaling] ["250 500 859 2000 4000"] ["SETTING ..."]
 # SETTING: near_contact_1e-6 near_contact_1e-10 near_contact_1e-6_subdomains100
-# block_jacobi_1e-6 cholmod (default: all).
+# near_contact_1e-6_subdomains100_multiplicative block_jacobi_1e-6 cholmod (default: all).
 set -euo pipefail
 out="${1:-out/n_scaling}"
 sizes="${2:-250 500 859 2000 4000}"
-settings="${3:-near_contact_1e-6 near_contact_1e-10 near_contact_1e-6_subdomains100 block_jacobi_1e-6 cholmod}"
+settings="${3:-near_contact_1e-6 near_contact_1e-10 near_contact_1e-6_subdomains100 near_contact_1e-6_subdomains100_multiplicative block_jacobi_1e-6 cholmod}"
 lubdyn="$PWD/build/src/lubdyn"
 py=/usr/bin/python3
 mkdir -p "$out"
@@ -51,6 +51,9 @@ for n in $sizes; do
       near_contact_1e-10) solver='{"kind": "cg", "preconditioner": "near_contact", "tolerance": 1e-10}'; strain=0.1 ;;
       near_contact_1e-6_subdomains100)
         solver='{"kind": "cg", "preconditioner": "near_contact", "tolerance": 1e-6, "subdomain_size": 100}'; strain=0.1 ;;
+      near_contact_1e-6_subdomains100_multiplicative)
+        solver='{"kind": "cg", "preconditioner": "near_contact", "tolerance": 1e-6, "subdomain_size": 100, "schwarz": "multiplicative"}'
+        strain=0.1 ;;
       block_jacobi_1e-6) solver='{"kind": "cg", "tolerance": 1e-6}'; strain=0.1 ;;
       cholmod) solver='{"kind": "cholmod"}'; strain=0.01 ;;  # 50 steps: enough for ms per solve
       *) echo "n_scaling.sh: unknown setting '$setting'" >&2; exit 2 ;;

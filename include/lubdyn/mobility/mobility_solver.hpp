@@ -15,6 +15,10 @@ enum class SolverKind { cholmod, klu, cg };
 /// CG preconditioners: the inverse 6×6 diagonal blocks, or the Cholesky factor of the block
 /// diagonal plus the blocks of the nearly touching pairs (near_contact_preconditioner.hpp).
 enum class CgPreconditioner { block_jacobi, near_contact };
+/// How the near-contact preconditioner combines its subdomain solves (subdomain_size > 0):
+/// the additive Schwarz sum, or one symmetric multiplicative sweep (forward then backward
+/// over the subdomains, each solve on the residual left by the previous ones).
+enum class SchwarzSweep { additive, multiplicative };
 
 struct SolverOptions {
   SolverKind kind = SolverKind::cholmod;
@@ -24,6 +28,7 @@ struct SolverOptions {
   CgPreconditioner cg_preconditioner = CgPreconditioner::block_jacobi;  // cg only
   double coupling_gap = 0.02;  // near_contact only: pairs with h below it are coupled in P
   int subdomain_size = 0;      // near_contact only: couple only within subdomains of ~this many particles (0: one)
+  SchwarzSweep schwarz = SchwarzSweep::additive;  // near_contact with subdomain_size > 0 only
 };
 
 /// A solve that could not be completed (matrix not positive definite, CG not converged, ...).
