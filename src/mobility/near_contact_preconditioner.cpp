@@ -370,12 +370,12 @@ std::vector<std::vector<int>> NearContactPreconditioner::sweep_colours() const {
 bool NearContactPreconditioner::shares_over_threads() const {
   if (!shared_over_threads(subdomains_.size())) return false;
   if (schwarz_ == SchwarzSweep::additive || identity_copies_) return true;
-  // A sweep whose colours each hold one subdomain (N = 859 with subdomains of 100: all nine
-  // touch each other) is serial: a team would only wait at its barriers (0.73× the speed on
-  // two threads, PERFORMANCE.md).
-  for (std::size_t c = 0; c + 1 < colour_start_.size(); ++c)
-    if (colour_start_[c + 1] - colour_start_[c] > 1) return true;
-  return false;
+  // The sweep is shared only when its colours hold two subdomains or more on average: with
+  // fewer (N = 859 and subdomains of 100: nine subdomains, nearly all touching each other)
+  // it is nearly serial, and a team only waits at its barriers (0.79× the one-thread speed
+  // on two threads, against 1.23× at N = 4000 with 41 subdomains in 14 colours; PERFORMANCE.md).
+  const std::size_t colours = colour_start_.size() - 1;
+  return subdomains_.size() >= 2 * colours;
 }
 
 void NearContactPreconditioner::throw_if_failed() const {

@@ -88,7 +88,7 @@ class NearContactPreconditioner {
   std::vector<std::vector<int>> sweep_colours() const;
   /// Whether apply() shares its work over the OpenMP threads: more than one subdomain and more
   /// than one thread (one factor stays on the calling thread), and for the multiplicative
-  /// sweep a colour of more than one subdomain. Callers that open their own team around
+  /// sweep colours of two subdomains or more on average. Callers that open their own team around
   /// apply_in_team follow the same rule.
   bool shares_over_threads() const;
 
