@@ -10,7 +10,7 @@ set -euo pipefail
 lubdyn="${1:-build/src/lubdyn}"
 mkdir -p out
 printf "%-30s %8s %8s %10s %13s %13s %17s %12s\n" solver steps solves wall_s ms_per_solve s_per_strain ab4_s_per_strain peak_RSS_MB
-for s in cholmod cg cg_near_contact cg_near_contact_subdomains100 cg_near_contact_dt8e-4 klu; do
+for s in cholmod cg cg_near_contact cg_near_contact_subdomains100 cg_near_contact_subdomains100_multiplicative cg_near_contact_dt8e-4 klu; do
   /usr/bin/time -v "$lubdyn" run "bench/configs/solver_$s.json" --force --quiet --threads 1 2> "out/bench-$s.time"
   rss=$(awk -F: '/Maximum resident/ {print $2/1024}' "out/bench-$s.time")
   /usr/bin/python3 - "$s" "$rss" <<'PY'

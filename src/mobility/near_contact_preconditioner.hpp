@@ -22,16 +22,16 @@
 // the blocks of its cut couplings on their partners outside), forward over the subdomains and
 // back. It is SPD, and with exact subdomain solves its eigenvalues against P lie in (0, 1],
 // so it loses the additive sum's top end (λ_max ≈ the number of subdomains a particle
-// belongs to): at N = 859–4000, κ(P⁻¹A) ≈ 7.6 as for one factor, against 26–38 (PERFORMANCE.md,
-// "Multiplicative Schwarz"), for twice the subdomain solves per application. The subdomains are
-// coloured so that no two of one colour share a particle or a cut coupling's partner; the
-// sweep runs colour by colour (in parallel within a colour), so its result is that of one
-// fixed order whatever the thread count.
+// belongs to): κ(P⁻¹A) = 7.0–7.7 at N = 250–4000 as for one factor, against 20–38.5
+// additive, for twice the subdomain solves per application (PERFORMANCE.md, "Block triangular
+// solves and the multiplicative sweep"). The subdomains are coloured so that no two of one
+// colour share a particle or a cut coupling's partner; the sweep runs colour by colour (in
+// parallel within a colour), so its result is that of one fixed order whatever the thread
+// count.
 //
-// Each P_s has its own CHOLMOD factor (and cholmod_common), so that the factorisations and the
-// triangular solves of the subdomains run in parallel over the OpenMP threads. The answer does
-// not depend on the thread count: every factor, and the order in which the copies of a particle
-// are summed, is fixed by the partition alone.
+// Subdomain factors (several subdomains) are simplicial and ordered block by block, so that
+// their triangular solves run on 6×6 blocks (block_triangular_solve.hpp); one factor for the
+// whole box stays supernodal and is solved by CHOLMOD.
 //
 // The symbolic analysis (AMD) is redone only when a pair outside P's pattern closes below
 // coupling_gap or the neighbour pattern of A changes; the pattern keeps pairs up to
