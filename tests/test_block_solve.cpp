@@ -9,6 +9,7 @@
 
 #include <Eigen/Cholesky>
 #include <Eigen/Dense>
+#include <Eigen/Eigenvalues>
 
 #include "mobility/block_triangular_solve.hpp"
 
@@ -81,7 +82,7 @@ cholmod_factor* factor_with(cholmod_sparse* a, std::vector<int> permutation, cho
 
 // Any permutation that moves whole blocks gives a factor of whole 6×6 blocks, which assign()
 // takes; the block solve then equals a dense Cholesky solve of the unpermuted matrix.
-// Tolerance: both are backward-stable solves with κ ≲ 1e3 here, so 1e-12 relative.
+// Tolerance: both are backward-stable solves with κ < 1e3 (asserted), so 1e-12 relative.
 TEST(BlockTriangularSolve, MatchesDenseSolveUnderABlockPermutation) {
   const BlockSystem system(40);
   cholmod_common common;
@@ -101,6 +102,8 @@ TEST(BlockTriangularSolve, MatchesDenseSolveUnderABlockPermutation) {
   Eigen::VectorXd x(n), work(n);
   solve.solve(b.data(), x.data(), work.data());
   const Eigen::VectorXd expected = system.dense.llt().solve(b);
+  const Eigen::VectorXd eigenvalues = Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(system.dense).eigenvalues();
+  ASSERT_LT(eigenvalues.maxCoeff() / eigenvalues.minCoeff(), 1e3) << "the tolerance below assumes κ < 1e3";
   EXPECT_LE((x - expected).norm(), 1e-12 * expected.norm());
 
   cholmod_free_factor(&f, &common);

@@ -182,8 +182,10 @@ void run_on_threads(const nlohmann::json& config, const fs::path& path, int thre
 // partition and the fixed chunks of the dot products, never by the thread count
 // (near_contact_preconditioner.hpp, team_sum.hpp; this test fails when the chunk sums are
 // added in another order on two threads). Subdomains of 25 split these ~100 particles into
-// several, summed additively or swept multiplicatively (colour by colour, the subdomains of a
-// colour over the threads); 0 is the one-factor default.
+// several, summed additively, or, with subdomains of 8, swept multiplicatively (colour by
+// colour, the subdomains of a colour over the threads: 13–15 subdomains in 2–5 colours over
+// this run, measured, so that the sweep is shared, near_contact_preconditioner.cpp); 0 is
+// the one-factor default.
 TEST(Threads, NearContactCgOnTwoThreadsIsBitwiseIdenticalToOne) {
   const fs::path base = testing::scratch_directory("threads");
   const auto run_name = [](int subdomain_size, const std::string& schwarz, int threads) {
@@ -194,7 +196,7 @@ TEST(Threads, NearContactCgOnTwoThreadsIsBitwiseIdenticalToOne) {
     name += std::to_string(threads);
     return name;
   };
-  const std::pair<int, std::string> cases[] = {{25, "additive"}, {25, "multiplicative"}, {0, ""}};
+  const std::pair<int, std::string> cases[] = {{25, "additive"}, {8, "multiplicative"}, {0, ""}};
   for (const auto& [subdomain_size, schwarz] : cases) {
     for (int threads : {1, 2}) {
       const std::string name = run_name(subdomain_size, schwarz, threads);

@@ -204,8 +204,8 @@ TEST(NearContactPreconditioner, SubdomainsGiveAdditiveSchwarzOfPrincipalSubmatri
 // sweep is symmetric, so u·(B v) = v·(B u). Tolerance as for the additive sum: backward-
 // stable SPD solves with κ(P_s) ≲ 1e5, 1e-10 relative.
 TEST(NearContactPreconditioner, MultiplicativeSweepMatchesItsDefinition) {
-  const double coupling_gap = 0.05;
-  const int target = 20;
+  const double coupling_gap = 0.02;
+  const int target = 5;  // small, so that some colours hold several subdomains
   const model::SuspensionModel m = assembled_test_system();
   const mobility::ResistanceMatrix& a = m.resistance();
   const int n = a.particles();
@@ -216,6 +216,8 @@ TEST(NearContactPreconditioner, MultiplicativeSweepMatchesItsDefinition) {
   preconditioner.update(a);
   const auto colours = preconditioner.sweep_colours();
   ASSERT_GE(colours.size(), 2u) << "the test needs neighbouring subdomains";
+  ASSERT_TRUE(std::any_of(colours.begin(), colours.end(), [](const auto& c) { return c.size() >= 2; }))
+      << "the test needs a colour of several subdomains, or the disjointness check means nothing";
   std::vector<int> sweep;
   for (const auto& colour : colours) sweep.insert(sweep.end(), colour.begin(), colour.end());
   std::vector<int> sorted = sweep;

@@ -15,7 +15,8 @@ std::vector<int> block_permutation_for(const std::vector<int>& order) {
 
 bool BlockTriangularSolve::assign(const cholmod_factor& factor) {
   order_.clear();
-  if (factor.is_super || !factor.is_ll || factor.xtype != CHOLMOD_REAL || factor.n % 6 != 0 || !factor.Perm)
+  if (factor.is_super || !factor.is_ll || factor.xtype != CHOLMOD_REAL || factor.dtype != CHOLMOD_DOUBLE ||
+      factor.itype != CHOLMOD_INT || factor.n % 6 != 0 || !factor.Perm)
     return false;
   const int blocks = static_cast<int>(factor.n / 6);
   const int* perm = static_cast<const int*>(factor.Perm);
