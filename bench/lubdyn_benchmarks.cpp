@@ -65,6 +65,16 @@ geometry::ShearBox box() { return geometry::ShearBox::lees_edwards(kBoxLength); 
 
 int particles() { return static_cast<int>(saved_state().size() / 3); }
 
+/// The model at the saved state with its contacts registered and A assembled (CHOLMOD
+/// options: the benchmarks below use A and the right-hand side, not the model's solver).
+model::SuspensionModel assembled_at_saved_state() {
+  model::SuspensionModel m(box(), particles(), parameters({}));
+  const auto& x = saved_state();
+  m.initialize_contacts(kStrain, x.data());
+  m.assemble(kStrain, x.data());
+  return m;
+}
+
 void BM_NeighbourListBuild(benchmark::State& state) {
   geometry::NeighbourList list(2.5, 0.3);
   for (auto _ : state) {
@@ -77,10 +87,8 @@ BENCHMARK(BM_NeighbourListBuild)->Unit(benchmark::kMillisecond);
 
 // Lubrication blocks, Hertz and spring forces into the fixed pattern (neighbour list built).
 void BM_ResistanceAssembly(benchmark::State& state) {
-  model::SuspensionModel m(box(), particles(), parameters({}));
+  model::SuspensionModel m = assembled_at_saved_state();
   const auto& x = saved_state();
-  m.initialize_contacts(kStrain, x.data());
-  m.assemble(kStrain, x.data());
   for (auto _ : state) m.assemble(kStrain, x.data());
   state.counters["nonzeros"] = static_cast<double>(m.resistance().matrix().nonZeros());
 }
@@ -88,10 +96,7 @@ BENCHMARK(BM_ResistanceAssembly)->Unit(benchmark::kMillisecond);
 
 // One product y = A x with the assembled matrix (CG makes one per iteration).
 void BM_ResistanceProduct(benchmark::State& state) {
-  model::SuspensionModel m(box(), particles(), parameters({}));
-  const auto& x = saved_state();
-  m.initialize_contacts(kStrain, x.data());
-  m.assemble(kStrain, x.data());
+  model::SuspensionModel m = assembled_at_saved_state();
   const auto& a = m.resistance();
   const Eigen::VectorXd v = Eigen::VectorXd::LinSpaced(6 * a.particles(), -1.0, 1.0);
   Eigen::VectorXd y(v.size());
@@ -108,10 +113,7 @@ BENCHMARK(BM_ResistanceProduct)->Unit(benchmark::kMicrosecond);
 // Schwarz sum, 1 for the symmetric multiplicative sweep. CG makes one per iteration, so
 // (product + application) × iterations per solve is most of a solve's cost.
 void BM_NearContactApply(benchmark::State& state) {
-  model::SuspensionModel m(box(), particles(), parameters({}));
-  const auto& x = saved_state();
-  m.initialize_contacts(kStrain, x.data());
-  m.assemble(kStrain, x.data());
+  model::SuspensionModel m = assembled_at_saved_state();
   const auto& a = m.resistance();
   mobility::NearContactPreconditioner p(
       0.02, static_cast<int>(state.range(0)),

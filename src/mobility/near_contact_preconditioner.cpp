@@ -10,6 +10,13 @@
 namespace lubdyn::mobility {
 namespace {
 
+/// Pair k's off-diagonal block of A as lower_pair_block gives it (rows of particle j,
+/// columns of particle i, i < j), or its transpose (rows of i, columns of j).
+Mat6 pair_block(const ResistanceMatrix& a, std::size_t k, bool transposed) {
+  const Mat6 lower = a.lower_pair_block(k);
+  return transposed ? Mat6(lower.transpose()) : lower;
+}
+
 /// Whether work over `subdomains` subdomains is shared over the OpenMP threads. Not with one
 /// subdomain or one thread: a parallel region around a single CHOLMOD factor only adds cost
 /// (CHOLMOD's own OpenMP loops nested inside one: 9.4 against 5.0 ms per step at N = 859; a
@@ -305,19 +312,14 @@ void NearContactPreconditioner::Subdomain::fill_values(const ResistanceMatrix& a
       for (int r = c; r < 6; ++r) values[colp[6 * e + c] + (r - c)] = d(r, c);
   }
   for (const auto& cp : pairs) {
-    // lower_pair_block: rows of particle j, columns of particle i (i < j); the copy of i may
-    // come after the copy of j, and then the block enters transposed.
-    const Mat6 lower = a.lower_pair_block(cp.pair);
-    const Mat6 b = cp.transposed ? Mat6(lower.transpose()) : lower;
+    // The copy of i may come after the copy of j, and then the block enters transposed.
+    const Mat6 b = pair_block(a, cp.pair, cp.transposed);
     for (int col = 0; col < 6; ++col) {
       double* column = values + colp[6 * cp.low + col] + (6 - col) + 6 * cp.slot;
       for (int r = 0; r < 6; ++r) column[r] = b(r, col);
     }
   }
-  for (auto& cut : cuts) {
-    const Mat6 lower = a.lower_pair_block(cut.pair);  // rows j, columns i
-    cut.block = cut.transposed ? Mat6(lower.transpose()) : lower;
-  }
+  for (auto& cut : cuts) cut.block = pair_block(a, cut.pair, cut.transposed);
 }
 
 bool NearContactPreconditioner::Subdomain::factorize() {
