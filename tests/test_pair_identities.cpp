@@ -47,7 +47,7 @@ TEST(PairIdentities, Identity4_SqueezeFlow) {
     r.set_pattern(2, std::span(&pair, 1));
     r.reset_to_drag();
     const auto b = physics::lubrication_resistance(n, h);
-    r.add_pair(0, b.aa, b.ab, b.ba, b.bb, h);
+    r.add_pair(0, b.aa, b.ab, b.bb, h);
     Eigen::VectorXd rhs = Eigen::VectorXd::Zero(12), x;
     rhs.segment<3>(0) = force * n;   // pushes α towards β
     rhs.segment<3>(6) = -force * n;  // and β towards α

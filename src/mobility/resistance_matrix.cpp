@@ -1,79 +1,160 @@
 #include "lubdyn/mobility/resistance_matrix.hpp"
 
+#include <omp.h>
+
 #include <algorithm>
 #include <limits>
 
 namespace lubdyn::mobility {
+namespace {
 
-void ResistanceMatrix::set_pattern(int particles, std::span<const geometry::NeighbourPair> pairs) {
+using RowMajorMat6 = Eigen::Matrix<double, 6, 6, Eigen::RowMajor>;
+
+// The two products of a block stored row by row. Entry r of either is summed as
+// ((m_r0 v_0 + m_r2 v_2) + m_r4 v_4) + ((m_r1 v_1 + m_r3 v_3) + m_r5 v_5), with m the block
+// applied, so that B v from B's storage (block_times) and (Bᵀ)ᵀ v from the storage of Bᵀ
+// (block_transposed_times) have the same bits: the layouts and the loops of multiply() then
+// agree bit for bit. (A build that lets the compiler fuse multiplications and additions,
+// e.g. -march=native, may break that; Threads.* in test_restart.cpp would show it.)
+
+/// B v: six dot products, their even and odd columns side by side in one SIMD register.
+inline Vec6 block_times(const double* b, const double* v) {
+  using Pair = Eigen::Map<const Eigen::Vector2d>;
+  const Pair v01(v), v23(v + 2), v45(v + 4);
+  Vec6 out;
+  for (int r = 0; r < 6; ++r, b += 6) {
+    const Eigen::Vector2d s = (Pair(b).cwiseProduct(v01) + Pair(b + 2).cwiseProduct(v23)) + Pair(b + 4).cwiseProduct(v45);
+    out[r] = s[0] + s[1];
+  }
+  return out;
+}
+
+/// Bᵀ v: six scaled copies of the block's contiguous rows, in two chains (even, odd rows).
+inline Vec6 block_transposed_times(const double* b, const double* v) {
+  using Row = Eigen::Map<const Vec6>;
+  const Vec6 even = (v[0] * Row(b) + v[2] * Row(b + 12)) + v[4] * Row(b + 24);
+  const Vec6 odd = (v[1] * Row(b + 6) + v[3] * Row(b + 18)) + v[5] * Row(b + 30);
+  return even + odd;
+}
+
+void add_row_major(double* stored, const Mat6& values) { Eigen::Map<RowMajorMat6>(stored) += values; }
+
+Mat6 read_row_major(const double* stored) { return Eigen::Map<const RowMajorMat6>(stored); }
+
+void put_drag(double* stored) {
+  std::fill(stored, stored + 36, 0.0);
+  for (int c = 0; c < 6; ++c) stored[7 * c] = (c < 3) ? 1.0 : 4.0 / 3.0;
+}
+
+/// Each particle's pairs in one role (α: i = p, or β: j = p), ascending.
+geometry::PairsByParticle pairs_in_role(int particles, std::span<const geometry::NeighbourPair> pairs, bool alpha) {
+  geometry::PairsByParticle by;
+  by.start.assign(static_cast<std::size_t>(particles) + 1, 0);
+  for (const auto& pr : pairs) ++by.start[static_cast<std::size_t>(alpha ? pr.i : pr.j) + 1];
+  for (std::size_t p = 0; p < static_cast<std::size_t>(particles); ++p) by.start[p + 1] += by.start[p];
+  by.pair.resize(pairs.size());
+  std::vector<int> fill(by.start.begin(), by.start.end() - 1);
+  for (std::size_t k = 0; k < pairs.size(); ++k)
+    by.pair[static_cast<std::size_t>(fill[static_cast<std::size_t>(alpha ? pairs[k].i : pairs[k].j)]++)] = k;
+  return by;
+}
+
+}  // namespace
+
+void ResistanceMatrix::set_pattern(int particles, std::span<const geometry::NeighbourPair> pairs, MatrixLayout layout) {
+  layout_ = layout;
   particles_ = particles;
   pairs_.assign(pairs.begin(), pairs.end());
   pair_gap_.assign(pairs_.size(), std::numeric_limits<double>::infinity());
-
-  // Block rows present in each block column, sorted.
-  std::vector<std::vector<int>> rows_of_column(particles);
-  for (int p = 0; p < particles; ++p) rows_of_column[p].push_back(p);
-  for (const auto& pr : pairs_) {
-    rows_of_column[pr.j].push_back(pr.i);
-    rows_of_column[pr.i].push_back(pr.j);
-  }
-  for (auto& rows : rows_of_column) std::sort(rows.begin(), rows.end());
-
-  block_rows_start_.assign(static_cast<std::size_t>(particles) + 1, 0);
-  block_rows_.clear();
-  for (int column_block = 0; column_block < particles; ++column_block) {
-    const auto& rows = rows_of_column[column_block];
-    block_rows_.insert(block_rows_.end(), rows.begin(), rows.end());
-    block_rows_start_[static_cast<std::size_t>(column_block) + 1] = static_cast<int>(block_rows_.size());
-  }
-  block_values_.assign(36 * block_rows_.size(), 0.0);
-
-  // The index of block (row_block, column_block) in block_rows_ order.
-  auto block_index = [&](int row_block, int column_block) {
-    const auto& rows = rows_of_column[column_block];
-    const auto it = std::lower_bound(rows.begin(), rows.end(), row_block);
-    return block_rows_start_[static_cast<std::size_t>(column_block)] + static_cast<int>(it - rows.begin());
-  };
-  diagonal_block_.resize(particles);
-  for (int p = 0; p < particles; ++p) diagonal_block_[p] = block_index(p, p);
-  pair_block_ij_.resize(pairs_.size());
-  pair_block_ji_.resize(pairs_.size());
-  for (std::size_t k = 0; k < pairs_.size(); ++k) {
-    pair_block_ij_[k] = block_index(pairs_[k].i, pairs_[k].j);
-    pair_block_ji_[k] = block_index(pairs_[k].j, pairs_[k].i);
-  }
-
-  // The compressed-column copy for the direct solvers: same pattern, scalar entries.
-  const int dim = 6 * particles;
-  const std::int64_t nnz = 36 * static_cast<std::int64_t>(block_rows_.size());
-  csc_ = SparseMatrix(dim, dim);
-  csc_.resizeNonZeros(static_cast<Eigen::Index>(nnz));
-  int* outer = csc_.outerIndexPtr();
-  int* inner = csc_.innerIndexPtr();
-  int position = 0;
-  for (int column_block = 0; column_block < particles; ++column_block) {
-    const auto& rows = rows_of_column[column_block];
-    for (int c = 0; c < 6; ++c) {
-      outer[6 * column_block + c] = position;
-      for (int row_block : rows)
-        for (int r = 0; r < 6; ++r) inner[position++] = 6 * row_block + r;
+  alpha_pairs_ = pairs_in_role(particles, pairs_, true);
+  beta_pairs_ = pairs_in_role(particles, pairs_, false);
+  diagonal_block_.resize(static_cast<std::size_t>(particles));
+  upper_block_.resize(pairs_.size());
+  lower_block_.assign(pairs_.size(), -1);
+  column_start_.clear();
+  column_rows_.clear();
+  if (layout == MatrixLayout::upper) {
+    for (int p = 0; p < particles; ++p) diagonal_block_[static_cast<std::size_t>(p)] = p;
+    for (std::size_t k = 0; k < pairs_.size(); ++k) upper_block_[k] = particles + static_cast<int>(k);
+    values_.assign(36 * (static_cast<std::size_t>(particles) + pairs_.size()), 0.0);
+  } else {
+    // Block column p: the pairs p is j of (rows i < p), its diagonal, the pairs p is i of
+    // (rows j > p); ascending rows when the pairs are sorted by (i, j).
+    column_start_.assign(static_cast<std::size_t>(particles) + 1, 0);
+    for (int p = 0; p < particles; ++p) {
+      const auto put = [&](int row) { column_rows_.push_back(row); return static_cast<int>(column_rows_.size()) - 1; };
+      for (int q = beta_pairs_.start[static_cast<std::size_t>(p)]; q < beta_pairs_.start[static_cast<std::size_t>(p) + 1]; ++q) {
+        const std::size_t k = beta_pairs_.pair[static_cast<std::size_t>(q)];
+        upper_block_[k] = put(pairs_[k].i);
+      }
+      diagonal_block_[static_cast<std::size_t>(p)] = put(p);
+      for (int q = alpha_pairs_.start[static_cast<std::size_t>(p)]; q < alpha_pairs_.start[static_cast<std::size_t>(p) + 1]; ++q) {
+        const std::size_t k = alpha_pairs_.pair[static_cast<std::size_t>(q)];
+        lower_block_[k] = put(pairs_[k].j);
+      }
+      column_start_[static_cast<std::size_t>(p) + 1] = static_cast<int>(column_rows_.size());
     }
+    values_.assign(36 * column_rows_.size(), 0.0);
   }
-  outer[dim] = position;
+  csc_built_ = false;
+  csc_ = SparseMatrix();
+  csc_blocks_.clear();
   ++pattern_version_;
 }
 
+void ResistanceMatrix::build_csc_pattern() const {
+  // Block rows of each block column, sorted, with the stored block each copies.
+  struct Entry {
+    int row_block;
+    CscBlock source;
+  };
+  std::vector<std::vector<Entry>> column(static_cast<std::size_t>(particles_));
+  for (int p = 0; p < particles_; ++p) column[static_cast<std::size_t>(p)].push_back({p, {diagonal_block_[static_cast<std::size_t>(p)], false}});
+  for (std::size_t k = 0; k < pairs_.size(); ++k) {
+    const auto& pr = pairs_[k];
+    column[static_cast<std::size_t>(pr.j)].push_back({pr.i, {upper_block_[k], false}});
+    column[static_cast<std::size_t>(pr.i)].push_back(
+        {pr.j, lower_block_[k] >= 0 ? CscBlock{lower_block_[k], false} : CscBlock{upper_block_[k], true}});
+  }
+  const int dim = 6 * particles_;
+  csc_ = SparseMatrix(dim, dim);
+  csc_.resizeNonZeros(static_cast<Eigen::Index>(36 * (static_cast<std::size_t>(particles_) + 2 * pairs_.size())));
+  csc_blocks_.clear();
+  csc_blocks_.reserve(static_cast<std::size_t>(particles_) + 2 * pairs_.size());
+  int* outer = csc_.outerIndexPtr();
+  int* inner = csc_.innerIndexPtr();
+  int position = 0;
+  for (int column_block = 0; column_block < particles_; ++column_block) {
+    auto& rows = column[static_cast<std::size_t>(column_block)];
+    std::sort(rows.begin(), rows.end(), [](const Entry& a, const Entry& b) { return a.row_block < b.row_block; });
+    for (const auto& e : rows) csc_blocks_.push_back(e.source);
+    for (int c = 0; c < 6; ++c) {
+      outer[6 * column_block + c] = position;
+      for (const auto& e : rows)
+        for (int r = 0; r < 6; ++r) inner[position++] = 6 * e.row_block + r;
+    }
+  }
+  outer[dim] = position;
+  csc_built_ = true;
+}
+
 const SparseMatrix& ResistanceMatrix::matrix() const {
+  if (!csc_built_) build_csc_pattern();
   const int* outer = csc_.outerIndexPtr();
   double* values = csc_.valuePtr();
+  std::size_t first = 0;  // the block column's first entry in csc_blocks_
   for (int column_block = 0; column_block < particles_; ++column_block) {
-    const int first = block_rows_start_[static_cast<std::size_t>(column_block)];
-    const int blocks = block_rows_start_[static_cast<std::size_t>(column_block) + 1] - first;
+    const std::size_t blocks = static_cast<std::size_t>(outer[6 * column_block + 1] - outer[6 * column_block]) / 6;
     for (int c = 0; c < 6; ++c) {
       double* column = values + outer[6 * column_block + c];
-      for (int b = 0; b < blocks; ++b)
-        for (int r = 0; r < 6; ++r) column[6 * b + r] = block_values_[36 * static_cast<std::size_t>(first + b) + 6 * r + c];
+      for (std::size_t b = 0; b < blocks; ++b) {
+        const CscBlock& s = csc_blocks_[first + b];
+        const double* stored = block(s.stored);
+        // Entry (r, c) of the block: stored[6r + c], or stored[6c + r] for the transpose.
+        for (int r = 0; r < 6; ++r) column[6 * b + r] = s.transposed ? stored[6 * c + r] : stored[6 * r + c];
+      }
     }
+    first += blocks;
   }
   return csc_;
 }
@@ -83,71 +164,113 @@ void ResistanceMatrix::multiply(const Eigen::VectorXd& x, Eigen::VectorXd& y) co
   multiply_in_team(x, y);
 }
 
+void ResistanceMatrix::multiply_pairwise(const double* x, double* y) const {
+  // Each pair block is read once, in storage order. Row block p has received its terms from
+  // the pairs it is j of when its turn comes (those have i < p), then adds its diagonal and
+  // the pairs it is i of, and hands each of those its term for the other particle.
+  std::fill(y, y + 6 * static_cast<std::size_t>(particles_), 0.0);
+  const int* alpha_start = alpha_pairs_.start.data();
+  const std::size_t* alpha_pair = alpha_pairs_.pair.data();
+  const double* pair_blocks = block(particles_);  // the upper layout: pair k's block is particles_ + k
+  for (int p = 0; p < particles_; ++p) {
+    const double* xp = x + 6 * p;
+    // Row block p in a register over its turn: no other pair writes it meanwhile (j > p).
+    Vec6 yp = Eigen::Map<const Vec6>(y + 6 * p);
+    yp += block_transposed_times(block(diagonal_block_[static_cast<std::size_t>(p)]), xp);
+    for (int q = alpha_start[p]; q < alpha_start[p + 1]; ++q) {
+      const std::size_t k = alpha_pair[q];
+      const int j = pairs_[k].j;
+      const double* bk = pair_blocks + 36 * k;
+      yp += block_times(bk, x + 6 * j);
+      Eigen::Map<Vec6>(y + 6 * j) += block_transposed_times(bk, xp);
+    }
+    Eigen::Map<Vec6>(y + 6 * p) = yp;
+  }
+}
+
 void ResistanceMatrix::multiply_in_team(const Eigen::VectorXd& x, Eigen::VectorXd& y) const {
   const double* xv = x.data();
   double* yv = y.data();
+  if (layout_ == MatrixLayout::full) {
+    // Each thread its own block columns, each read in one stream: A_Ipᵀ x_I in row order.
 #pragma omp for schedule(static)
-  for (int column_block = 0; column_block < particles_; ++column_block) {
-    const int first = block_rows_start_[static_cast<std::size_t>(column_block)];
-    const int blocks = block_rows_start_[static_cast<std::size_t>(column_block) + 1] - first;
-    const int* rows = block_rows_.data() + first;
-    const double* entries = block_values_.data() + 36 * static_cast<std::size_t>(first);
-    // (A x)_J = Σ_I A_IJᵀ x_I (A is symmetric), and A_IJ is stored row by row, so A_IJᵀ x_I
-    // is six scaled copies of contiguous rows, read in one stream along the block column; two
-    // accumulators (even and odd rows) so that the additions of a block do not wait on each
-    // other. The zero blocks of pairs beyond h_c are read too: skipping them (a quarter of the
-    // blocks) was slower, 1.5× at N = 859 and more at N = 4000, where the gaps in the stream
-    // defeat the prefetcher (PERFORMANCE.md).
-    using Row = Eigen::Map<const Vec6>;
-    Vec6 even = Vec6::Zero(), odd = Vec6::Zero();
-    for (int b = 0; b < blocks; ++b, entries += 36) {
-      const double* xb = xv + 6 * rows[b];
-      even += (xb[0] * Row(entries) + xb[2] * Row(entries + 12)) + xb[4] * Row(entries + 24);
-      odd += (xb[1] * Row(entries + 6) + xb[3] * Row(entries + 18)) + xb[5] * Row(entries + 30);
+    for (int p = 0; p < particles_; ++p) {
+      const int first = column_start_[static_cast<std::size_t>(p)], last = column_start_[static_cast<std::size_t>(p) + 1];
+      Vec6 sum = Vec6::Zero();
+      for (int b = first; b < last; ++b) sum += block_transposed_times(block(b), xv + 6 * column_rows_[static_cast<std::size_t>(b)]);
+      Eigen::Map<Vec6>(yv + 6 * p) = sum;
     }
-    Eigen::Map<Vec6>(yv + 6 * column_block) = even + odd;
+    return;
+  }
+  if (omp_get_num_threads() == 1) {
+    multiply_pairwise(xv, yv);
+    return;
+  }
+  // Upper layout on several threads: each thread its own rows, the same terms in the same
+  // order as above, each pair block read by both its particles.
+#pragma omp for schedule(static)
+  for (int p = 0; p < particles_; ++p) {
+    Vec6 sum = Vec6::Zero();
+    for (int q = beta_pairs_.start[static_cast<std::size_t>(p)]; q < beta_pairs_.start[static_cast<std::size_t>(p) + 1]; ++q) {
+      const std::size_t k = beta_pairs_.pair[static_cast<std::size_t>(q)];
+      sum += block_transposed_times(block(upper_block_[k]), xv + 6 * pairs_[k].i);
+    }
+    sum += block_transposed_times(block(diagonal_block_[static_cast<std::size_t>(p)]), xv + 6 * p);
+    for (int q = alpha_pairs_.start[static_cast<std::size_t>(p)]; q < alpha_pairs_.start[static_cast<std::size_t>(p) + 1]; ++q) {
+      const std::size_t k = alpha_pairs_.pair[static_cast<std::size_t>(q)];
+      sum += block_times(block(upper_block_[k]), xv + 6 * pairs_[k].j);
+    }
+    Eigen::Map<Vec6>(yv + 6 * p) = sum;
   }
 }
 
 void ResistanceMatrix::reset_to_drag() {
-  std::fill(block_values_.begin(), block_values_.end(), 0.0);
+  std::fill(values_.begin(), values_.end(), 0.0);
   std::fill(pair_gap_.begin(), pair_gap_.end(), std::numeric_limits<double>::infinity());
-  for (int p = 0; p < particles_; ++p) put_drag(p);
+  for (int p = 0; p < particles_; ++p) reset_diagonal_to_drag(p);
+}
+
+void ResistanceMatrix::reset_diagonal_to_drag(int p) { put_drag(block(diagonal_block_[static_cast<std::size_t>(p)])); }
+
+void ResistanceMatrix::clear_pair(std::size_t k) {
+  std::fill_n(block(upper_block_[k]), 36, 0.0);
+  if (lower_block_[k] >= 0) std::fill_n(block(lower_block_[k]), 36, 0.0);
+  pair_gap_[k] = std::numeric_limits<double>::infinity();
 }
 
 void ResistanceMatrix::reset_block_column_to_drag(int p) {
-  const auto first = 36 * static_cast<std::size_t>(block_rows_start_[static_cast<std::size_t>(p)]);
-  const auto last = 36 * static_cast<std::size_t>(block_rows_start_[static_cast<std::size_t>(p) + 1]);
-  std::fill(block_values_.begin() + static_cast<std::ptrdiff_t>(first), block_values_.begin() + static_cast<std::ptrdiff_t>(last), 0.0);
-  put_drag(p);
+  if (layout_ == MatrixLayout::full) {
+    std::fill(block(column_start_[static_cast<std::size_t>(p)]), block(column_start_[static_cast<std::size_t>(p) + 1]), 0.0);
+  } else {
+    for (int q = beta_pairs_.start[static_cast<std::size_t>(p)]; q < beta_pairs_.start[static_cast<std::size_t>(p) + 1]; ++q)
+      std::fill_n(block(upper_block_[beta_pairs_.pair[static_cast<std::size_t>(q)]]), 36, 0.0);
+  }
+  reset_diagonal_to_drag(p);
 }
 
-void ResistanceMatrix::put_drag(int p) {
-  double* d = block_values_.data() + 36 * static_cast<std::size_t>(diagonal_block_[p]);
-  for (int c = 0; c < 6; ++c) d[7 * c] = (c < 3) ? 1.0 : 4.0 / 3.0;
+void ResistanceMatrix::add_diagonal(int p, const Mat6& values) {
+  add_row_major(block(diagonal_block_[static_cast<std::size_t>(p)]), values);
 }
 
-void ResistanceMatrix::add_block(int block, const Mat6& values) {
-  // Stored row by row: the column-major map of the stored 36 values is the block's transpose.
-  Eigen::Map<Mat6>(block_values_.data() + 36 * static_cast<std::size_t>(block)) += values.transpose();
+void ResistanceMatrix::add_pair_block_in_column(std::size_t k, int p, const Mat6& values) {
+  if (p == pairs_[k].j) add_row_major(block(upper_block_[k]), values);
+  else if (lower_block_[k] >= 0) add_row_major(block(lower_block_[k]), values);
 }
 
-Mat6 ResistanceMatrix::block_at(int block) const {
-  return Eigen::Map<const Mat6>(block_values_.data() + 36 * static_cast<std::size_t>(block)).transpose();
+Mat6 ResistanceMatrix::diagonal_block(int p) const { return read_row_major(block(diagonal_block_[static_cast<std::size_t>(p)])); }
+
+Mat6 ResistanceMatrix::lower_pair_block(std::size_t k) const {
+  if (lower_block_[k] >= 0) return read_row_major(block(lower_block_[k]));
+  return read_row_major(block(upper_block_[k])).transpose();
 }
 
-Mat6 ResistanceMatrix::diagonal_block(int p) const { return block_at(diagonal_block_[p]); }
-
-Mat6 ResistanceMatrix::lower_pair_block(std::size_t k) const { return block_at(pair_block_ji_[k]); }
-
-void ResistanceMatrix::add_pair(std::size_t k, const Mat6& aa, const Mat6& ab, const Mat6& ba,
-                                const Mat6& bb, double gap) {
+void ResistanceMatrix::add_pair(std::size_t k, const Mat6& aa, const Mat6& ab, const Mat6& bb, double gap) {
   const auto& pr = pairs_[k];
   pair_gap_[k] = gap;
-  add_block(diagonal_block_[pr.i], aa);
-  add_block(pair_block_ij_[k], ab);
-  add_block(pair_block_ji_[k], ba);
-  add_block(diagonal_block_[pr.j], bb);
+  add_diagonal(pr.i, aa);
+  add_row_major(block(upper_block_[k]), ab);
+  if (lower_block_[k] >= 0) add_row_major(block(lower_block_[k]), ab.transpose());
+  add_diagonal(pr.j, bb);
 }
 
 }  // namespace lubdyn::mobility

@@ -45,7 +45,11 @@ void SuspensionModel::ensure_neighbour_list(double strain, const double* x) {
 
 void SuspensionModel::set_resistance_pattern() {
   const auto& pairs = neighbours_.pairs();
-  resistance_.set_pattern(particles_, pairs);
+  // Both triangles when the assembly and the products are shared over threads, each
+  // thread then writing and reading its own block columns; one block per pair otherwise
+  // (resistance_matrix.hpp). Fixed here, with the pattern, so that assemble() below matches.
+  const bool shared = mobility::available_threads() > 1 && particles_ >= 256;
+  resistance_.set_pattern(particles_, pairs, shared ? mobility::MatrixLayout::full : mobility::MatrixLayout::upper);
   pairs_of_particle_ = geometry::pairs_by_particle(particles_, pairs);
 }
 
@@ -88,7 +92,7 @@ void SuspensionModel::assemble(double strain, const double* x) {
   ensure_neighbour_list(strain, x);
   const auto& pairs = neighbours_.pairs();
   PairScan total;
-  if (mobility::available_threads() <= 1 || particles_ < 256) {
+  if (resistance_.layout() == mobility::MatrixLayout::upper) {
     // Pair by pair: each pair evaluated once, its terms added to both particles (MODEL.md §2–4).
     struct BothParticles {
       mobility::ResistanceMatrix& a;
@@ -97,7 +101,7 @@ void SuspensionModel::assemble(double strain, const double* x) {
       std::size_t k;
       int i, j;
       void lubrication(const physics::LubricationBlocks& b, const Eigen::Matrix<double, 12, 1>& f, double h, bool floored) {
-        a.add_pair(k, b.aa, b.ab, b.ba, b.bb, h);
+        a.add_pair(k, b.aa, b.ab, b.bb, h);
         rhs.segment<6>(6 * i) += f.head<6>();
         rhs.segment<6>(6 * j) += f.tail<6>();
         if (floored) ++scan.floored;
@@ -113,9 +117,12 @@ void SuspensionModel::assemble(double strain, const double* x) {
         rhs.segment<3>(6 * j + 3) += torque;
       }
     };
-    resistance_.reset_to_drag();
+    // Each pair block is cleared just before its pair adds to it, so that A's values are
+    // written in one pass in storage order, not zeroed in a pass of their own first.
+    for (int p = 0; p < particles_; ++p) resistance_.reset_diagonal_to_drag(p);
     rhs_.setZero();
     for (std::size_t k = 0; k < pairs.size() && total.coincident >= pairs.size(); ++k) {
+      resistance_.clear_pair(k);
       BothParticles sink{resistance_, rhs_, total, k, pairs[k].i, pairs[k].j};
       total.see(k, visit_pair_terms(k, strain, x, sink));
     }

@@ -7,10 +7,17 @@
 // analysis) therefore changes only when the neighbour list is rebuilt, not every time a pair
 // crosses h = h_c (PERF.md: LF_DEM spends ~40% of its time re-analysing).
 //
-// Storage: both triangles, block by block — each 6×6 block's 36 values contiguous, row by
-// row, the blocks of a block column in ascending row order — so that the product and the
-// assembly read and write whole blocks. matrix() copies the values into the
-// compressed-sparse-column form (sorted row indices) that CHOLMOD (viewed as stype = −1,
+// Storage, block by block (36 values per block, row by row), in one of two layouts:
+// - upper (the default): A is symmetric (MODEL.md §2: R_βα = R_αβᵀ), so each pair k = (i, j)
+//   keeps one block, (i, j), in pair order after the particles' diagonal blocks. Against both
+//   triangles this halves the values the assembly writes and each product streams (12 → 6 MB
+//   at N = 4000, where they no longer fit in the caches: PERFORMANCE.md); the product on one
+//   thread reads them pair by pair in one stream.
+// - full: both triangles, each block column's blocks contiguous in ascending row order, for
+//   the product on several threads, where each thread reads its own particles' block columns
+//   in one stream (reading the upper layout's blocks from both ends ran 1.4× slower there).
+// Both give the same bits (multiply). matrix() copies the values into the compressed-sparse-
+// column form of both triangles (sorted row indices) that CHOLMOD (viewed as stype = −1,
 // which ignores the upper part), KLU and Eigen accept.
 #include <cstdint>
 #include <span>
@@ -25,47 +32,62 @@ namespace lubdyn::mobility {
 
 using SparseMatrix = Eigen::SparseMatrix<double, Eigen::ColMajor, int>;
 
+enum class MatrixLayout { upper, full };
+
 class ResistanceMatrix {
  public:
-  /// Build the block pattern for `particles` spheres and the given pairs (i < j).
-  void set_pattern(int particles, std::span<const geometry::NeighbourPair> pairs);
+  /// Build the block pattern for `particles` spheres and the given pairs (i < j, each once).
+  void set_pattern(int particles, std::span<const geometry::NeighbourPair> pairs,
+                   MatrixLayout layout = MatrixLayout::upper);
+  MatrixLayout layout() const { return layout_; }
 
   /// Zero all values and put the Stokes drag on the diagonal: I for translation, (4/3) I for
   /// rotation (MODEL.md §2, eq. 2.4).
   void reset_to_drag();
 
-  /// Add the four blocks of pair `pair_index` (index into the pairs given to set_pattern):
-  /// aa → (i,i), ab → (i,j), ba → (j,i), bb → (j,j). `gap` is the surface gap h the blocks
-  /// were evaluated at; preconditioners use it to find the strongly coupled pairs.
-  void add_pair(std::size_t pair_index, const Mat6& aa, const Mat6& ab, const Mat6& ba,
-                const Mat6& bb, double gap);
+  /// Add the blocks of pair `pair_index` (index into the pairs given to set_pattern): aa →
+  /// (i,i), ab → (i,j) and its transpose → (j,i), bb → (j,j). `gap` is the surface gap h
+  /// the blocks were evaluated at; preconditioners use it to find the strongly coupled pairs.
+  void add_pair(std::size_t pair_index, const Mat6& aa, const Mat6& ab, const Mat6& bb, double gap);
 
-  /// The same, block column by block column, for an assembly in which each thread writes only
-  /// its own particles' columns: zero block column p and put the drag on its diagonal block;
-  /// add to the diagonal block (p, p); add to pair k's block in block column p — (j, i) when
-  /// p = i, (i, j) when p = j; and set pair k's gap (+∞ outside h_c).
+  /// For an assembly that writes each block once, pair by pair in storage order: put the drag
+  /// alone on particle p's diagonal block; zero pair k's blocks and set its gap to +∞.
+  void reset_diagonal_to_drag(int particle);
+  void clear_pair(std::size_t pair_index);
+
+  /// For an assembly in which each thread writes only its own particles' block columns: zero
+  /// the stored blocks of block column p (all of them in the full layout; in the upper, the
+  /// diagonal and the blocks (i, p) of the pairs p is j of) and put the drag on its diagonal
+  /// block; add to the diagonal block (p, p); add `block` as pair k's block in column p —
+  /// (j, i) when p = i, (i, j) when p = j — where the layout stores it (the upper layout
+  /// keeps only (i, j), the transpose of the other); and set pair k's gap (+∞ outside h_c).
   void reset_block_column_to_drag(int particle);
-  void add_diagonal(int particle, const Mat6& block) { add_block(diagonal_block_[particle], block); }
-  void add_pair_block_in_column(std::size_t pair_index, int particle, const Mat6& block) {
-    add_block(particle == pairs_[pair_index].i ? pair_block_ji_[pair_index] : pair_block_ij_[pair_index], block);
-  }
+  void add_diagonal(int particle, const Mat6& block);
+  void add_pair_block_in_column(std::size_t pair_index, int particle, const Mat6& block);
   void set_pair_gap(std::size_t pair_index, double gap) { pair_gap_[pair_index] = gap; }
 
   /// Pairs of the pattern, in the order given to set_pattern.
   std::span<const geometry::NeighbourPair> pairs() const { return pairs_; }
   /// Gap given to add_pair since the last reset_to_drag (+∞ for a pair outside h_c).
   double pair_gap(std::size_t pair_index) const { return pair_gap_[pair_index]; }
-  /// Diagonal block (p, p) and the lower off-diagonal block (j, i) of pair k = (i < j).
+  /// Diagonal block (p, p) and the lower off-diagonal block (j, i) of pair k = (i, j).
   Mat6 diagonal_block(int particle) const;
   Mat6 lower_pair_block(std::size_t pair_index) const;
 
-  /// The values in compressed-sparse-column form, copied from the blocks at each call (a
-  /// few tenths of a millisecond at N = 859; for the direct solvers and Eigen's CG, once per
-  /// solve). Not to be called by two threads at once.
+  /// The values in compressed-sparse-column form, both triangles, copied from the blocks at
+  /// each call (a few tenths of a millisecond at N = 859; for the direct solvers and Eigen's
+  /// CG, once per solve; the pattern is built at the first call after set_pattern, so that a
+  /// run that never calls it does not hold it). Not to be called by two threads at once.
   const SparseMatrix& matrix() const;
-  /// y = A x (y sized by the caller), split over the OpenMP threads. A is symmetric, so the
-  /// six rows of particle J come from its block column alone: each thread writes its own
-  /// rows, and each sum runs in one fixed order whatever the thread count.
+  /// y = A x (y sized by the caller, not aliasing x), split over the OpenMP threads. Row
+  /// block p is the sum, from zero, of one term per block of block column p in ascending row
+  /// order (A_Ipᵀ x_I: the pairs p is j of, the diagonal, the pairs p is i of), added in that
+  /// order in every layout and on any thread count: on one thread in the upper layout pair by
+  /// pair (each block read once and its two terms added to both particles), otherwise
+  /// particle by particle. Each term is computed so that it has the same bits whether read
+  /// from a block or from its transpose (resistance_matrix.cpp), so with the pairs sorted by
+  /// (i, j), as the neighbour list gives them, the product has the same bits in both layouts
+  /// and on any thread count (Threads.* in test_restart.cpp); otherwise they agree to rounding.
   void multiply(const Eigen::VectorXd& x, Eigen::VectorXd& y) const;
   /// The same, called by every thread of an enclosing parallel region (an `omp for` with its
   /// closing barrier; outside a parallel region it runs on the calling thread alone).
@@ -75,21 +97,32 @@ class ResistanceMatrix {
   std::int64_t pattern_version() const { return pattern_version_; }
 
  private:
-  void add_block(int block, const Mat6& values);
-  Mat6 block_at(int block) const;
-  void put_drag(int particle);  // the drag on the diagonal block of a zeroed block column
+  void build_csc_pattern() const;
+  double* block(int index) { return values_.data() + 36 * static_cast<std::size_t>(index); }
+  const double* block(int index) const { return values_.data() + 36 * static_cast<std::size_t>(index); }
+  void multiply_pairwise(const double* x, double* y) const;
 
+  MatrixLayout layout_ = MatrixLayout::upper;
   int particles_ = 0;
-  std::vector<int> block_rows_start_;    // CSR over block columns: their row blocks, ascending
-  std::vector<int> block_rows_;
-  std::vector<double> block_values_;     // 36 per block, in block_rows_ order
-  std::vector<int> diagonal_block_;      // per particle: index of its block (p, p)
-  std::vector<int> pair_block_ij_;       // per pair: index of block (i, j), in column block j
-  std::vector<int> pair_block_ji_;       // per pair: index of block (j, i), in column block i
-  mutable SparseMatrix csc_;             // matrix(): the pattern, values copied per call
+  std::vector<double> values_;         // 36 per stored block
+  std::vector<int> diagonal_block_;    // per particle: index of its block (p, p)
+  std::vector<int> upper_block_;       // per pair: index of block (i, j)
+  std::vector<int> lower_block_;       // per pair: index of block (j, i); −1 in the upper layout
+  std::vector<int> column_start_;      // full layout: block column p is blocks [start[p], start[p+1])
+  std::vector<int> column_rows_;       //   and their row blocks, ascending
+  geometry::PairsByParticle alpha_pairs_, beta_pairs_;  // each particle's pairs (i = p; j = p)
   std::vector<geometry::NeighbourPair> pairs_;
   std::vector<double> pair_gap_;
   std::int64_t pattern_version_ = 0;
+  // matrix(): the pattern (built on first use) and, for each block in its column order, the
+  // index of the stored block it copies and whether it is stored transposed.
+  struct CscBlock {
+    int stored;
+    bool transposed;
+  };
+  mutable SparseMatrix csc_;
+  mutable std::vector<CscBlock> csc_blocks_;
+  mutable bool csc_built_ = false;
 };
 
 }  // namespace lubdyn::mobility
