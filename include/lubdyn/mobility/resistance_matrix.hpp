@@ -15,8 +15,9 @@
 //   thread reads them pair by pair in one stream.
 // - full: both triangles, each block column's blocks contiguous in ascending row order, for
 //   the product on several threads, where each thread reads its own particles' block columns
-//   in one stream (reading the upper layout's blocks from both ends ran 1.4× slower there).
-// Both give the same bits (multiply). matrix() copies the values into the compressed-sparse-
+//   in one stream (reading the upper layout's blocks from both ends there took 1.2–1.4× the
+//   product's time and 1.16–1.18× a whole run's on two threads: PERFORMANCE.md).
+// Both layouts give the same bits (multiply). matrix() copies the values into the compressed-sparse-
 // column form of both triangles (sorted row indices) that CHOLMOD (viewed as stype = −1,
 // which ignores the upper part), KLU and Eigen accept.
 #include <cstdint>
