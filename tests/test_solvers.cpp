@@ -116,6 +116,30 @@ TEST(ResistanceMatrix, BlockStorageAndProductMatchDenseMatrix) {
   EXPECT_TRUE(product[0] == product[1]) << "the layouts' products differ in their bits";
 }
 
+// Two coincident spheres stop the assembly with a fault naming them. The pair loop stops at
+// that pair, so A must not keep the later pairs' blocks from the assembly before: here pair
+// (2, 3) comes after the coincident pair (0, 1) and was lubricated at the previous state
+// (gap 0.1); particle 1 moves only 0.1, within the neighbour list's skin, so the pattern and
+// its values are not rebuilt. After the fault A is the drag alone (it fails when the fault
+// path leaves A half assembled: pair (2, 3)'s block and diagonals keep their values).
+TEST(ResistanceMatrix, CoincidentPairFaultLeavesDragOnly) {
+  std::vector<double> x = {1, 1, 1, 1.1, 1, 1, 5, 5, 5, 7.1, 5, 5};
+  model::SuspensionModel m(geometry::ShearBox::lees_edwards(10.0), 4, testing::paper_parameters(2e-3, 0.5));
+  m.assemble(0.0, x.data());
+  ASSERT_GT(m.resistance().lower_pair_block(1).norm(), 0.0) << "pair (2, 3) should be lubricated";
+  x[3] = 1.0;  // particle 1 onto particle 0
+  try {
+    m.assemble(0.0, x.data());
+    FAIL() << "no fault for coincident particles";
+  } catch (const model::NumericalFault& e) {
+    EXPECT_EQ(e.particles(), (std::vector<int>{0, 1}));
+  }
+  Mat6 drag = Mat6::Zero();
+  drag.diagonal() << 1, 1, 1, 4.0 / 3, 4.0 / 3, 4.0 / 3;
+  for (int p = 0; p < 4; ++p) EXPECT_EQ(m.resistance().diagonal_block(p), drag) << "particle " << p;
+  EXPECT_EQ(m.resistance().lower_pair_block(1).norm(), 0.0);
+}
+
 // φ = 0.4 in a box of 10 (N = 95) after overlap removal: many lubricated pairs, some in
 // contact (Hertz), gaps down to 2(ε − δ) and one pair pushed to h = 1e-5 to stress the
 // conditioning. Bound: ‖x − x*‖/‖x*‖ ≤ κ ‖r‖/‖b‖, with κ = λ_max/λ_min ≤ 1e5 here (drag

@@ -1,6 +1,6 @@
 // KLU sparse LU (the design card's solver): analyse when the pattern changes, a full
 // factorisation after each analysis, klu_refactor (same pivot order) otherwise.
-// KLU reads both triangles, which ResistanceMatrix stores.
+// KLU reads both triangles, which ResistanceMatrix::matrix() gives.
 #include <klu.h>
 
 #include <vector>

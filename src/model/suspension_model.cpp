@@ -178,6 +178,9 @@ void SuspensionModel::assemble(double strain, const double* x) {
     }
   }
   if (total.coincident < pairs.size()) {
+    // The pair loop stopped there, leaving the later pairs' blocks of the previous assembly:
+    // leave A as the drag alone rather than half assembled.
+    resistance_.reset_to_drag();
     const int i = pairs[total.coincident].i, j = pairs[total.coincident].j;
     throw NumericalFault("particles " + std::to_string(i) + " and " + std::to_string(j) +
                              " coincide at strain " + std::to_string(strain),
