@@ -23,6 +23,13 @@ Eigen::VectorXd disturbance_with(mobility::SolverOptions solver, const std::vect
   return m.disturbance();
 }
 
+/// The Stokes drag block of one particle: I for translation, (4/3) I for rotation (MODEL.md eq. 2.4).
+Mat6 drag_block() {
+  Mat6 drag = Mat6::Zero();
+  drag.diagonal() << 1, 1, 1, 4.0 / 3, 4.0 / 3, 4.0 / 3;
+  return drag;
+}
+
 mobility::SolverOptions near_contact_cg(double tolerance, double coupling_gap, int subdomain_size = 0) {
   mobility::SolverOptions s{mobility::SolverKind::cg, tolerance, 100000};
   s.cg_preconditioner = mobility::CgPreconditioner::near_contact;
@@ -64,7 +71,7 @@ TEST(ResistanceMatrix, BlockStorageAndProductMatchDenseMatrix) {
     a.set_pattern(4, pairs, layout);
     a.reset_to_drag();
     Eigen::MatrixXd dense = Eigen::MatrixXd::Zero(24, 24);
-    for (int p = 0; p < 4; ++p) dense.block<6, 6>(6 * p, 6 * p).diagonal() << 1, 1, 1, 4.0 / 3, 4.0 / 3, 4.0 / 3;
+    for (int p = 0; p < 4; ++p) dense.block<6, 6>(6 * p, 6 * p) = drag_block();
     std::srand(11);
     const auto symmetric = [] { const Mat6 m = Mat6::Random(); return Mat6(m + m.transpose()); };
     for (std::size_t k : {std::size_t{0}, std::size_t{3}}) {  // pair by pair
@@ -106,9 +113,7 @@ TEST(ResistanceMatrix, BlockStorageAndProductMatchDenseMatrix) {
     // A block column's reset zeroes what the layout stores of it and puts the drag back.
     a.reset_block_column_to_drag(3);
     const Eigen::MatrixXd reset(a.matrix());
-    Mat6 drag = Mat6::Zero();
-    drag.diagonal() << 1, 1, 1, 4.0 / 3, 4.0 / 3, 4.0 / 3;
-    EXPECT_EQ((Mat6(reset.block<6, 6>(18, 18))), drag);
+    EXPECT_EQ((Mat6(reset.block<6, 6>(18, 18))), drag_block());
     EXPECT_EQ((reset.block<6, 6>(0, 18).norm()), 0.0);   // block (0, 3)
     EXPECT_EQ((reset.block<6, 6>(12, 18).norm()), 0.0);  // block (2, 3)
     EXPECT_EQ((Mat6(reset.block<6, 6>(0, 6))), (Mat6(dense.block<6, 6>(0, 6))));  // pair (0, 1) kept
@@ -134,9 +139,7 @@ TEST(ResistanceMatrix, CoincidentPairFaultLeavesDragOnly) {
   } catch (const model::NumericalFault& e) {
     EXPECT_EQ(e.particles(), (std::vector<int>{0, 1}));
   }
-  Mat6 drag = Mat6::Zero();
-  drag.diagonal() << 1, 1, 1, 4.0 / 3, 4.0 / 3, 4.0 / 3;
-  for (int p = 0; p < 4; ++p) EXPECT_EQ(m.resistance().diagonal_block(p), drag) << "particle " << p;
+  for (int p = 0; p < 4; ++p) EXPECT_EQ(m.resistance().diagonal_block(p), drag_block()) << "particle " << p;
   EXPECT_EQ(m.resistance().lower_pair_block(1).norm(), 0.0);
 }
 

@@ -16,19 +16,20 @@ int positive_mod(int a, int b) { return ((a % b) + b) % b; }
 
 }  // namespace
 
-PairsByParticle pairs_by_particle(int particles, std::span<const NeighbourPair> pairs) {
+PairsByParticle pairs_by_particle(int particles, std::span<const NeighbourPair> pairs, PairEnd end) {
+  const bool by_i = end != PairEnd::j, by_j = end != PairEnd::i;
   PairsByParticle by;
   by.start.assign(static_cast<std::size_t>(particles) + 1, 0);
   for (const auto& pr : pairs) {
-    ++by.start[static_cast<std::size_t>(pr.i) + 1];
-    ++by.start[static_cast<std::size_t>(pr.j) + 1];
+    if (by_i) ++by.start[static_cast<std::size_t>(pr.i) + 1];
+    if (by_j) ++by.start[static_cast<std::size_t>(pr.j) + 1];
   }
   for (std::size_t p = 0; p < static_cast<std::size_t>(particles); ++p) by.start[p + 1] += by.start[p];
-  by.pair.resize(2 * pairs.size());
+  by.pair.resize(static_cast<std::size_t>(by.start.back()));
   std::vector<int> fill(by.start.begin(), by.start.end() - 1);
   for (std::size_t k = 0; k < pairs.size(); ++k) {
-    by.pair[static_cast<std::size_t>(fill[static_cast<std::size_t>(pairs[k].i)]++)] = k;
-    by.pair[static_cast<std::size_t>(fill[static_cast<std::size_t>(pairs[k].j)]++)] = k;
+    if (by_i) by.pair[static_cast<std::size_t>(fill[static_cast<std::size_t>(pairs[k].i)]++)] = k;
+    if (by_j) by.pair[static_cast<std::size_t>(fill[static_cast<std::size_t>(pairs[k].j)]++)] = k;
   }
   return by;
 }

@@ -139,18 +139,18 @@ void NearContactPreconditioner::build_subdomain_copies(const ResistanceMatrix& a
       const auto& list = copies[static_cast<std::size_t>(particle)];
       return std::any_of(list.begin(), list.end(), [s](const auto& c) { return c.first == s; });
     };
+    // Each subdomain holding `inside` but not `outside` gets the cut; the block enters
+    // transposed when the inside particle is the pair's j.
+    const auto add_cuts = [&](std::size_t k, int inside, int outside, bool transposed) {
+      for (const auto& [s, e] : copies[static_cast<std::size_t>(inside)])
+        if (!holds(outside, s)) {
+          auto& sub = *subdomains_[static_cast<std::size_t>(s)];
+          sub.cuts.push_back({e - sub.first_copy, outside, k, transposed});
+        }
+    };
     for (std::size_t k : coupled_) {
-      const int i = pairs[k].i, j = pairs[k].j;
-      for (const auto& [s, e] : copies[static_cast<std::size_t>(i)])
-        if (!holds(j, s)) {
-          auto& sub = *subdomains_[static_cast<std::size_t>(s)];
-          sub.cuts.push_back({e - sub.first_copy, j, k, false});
-        }
-      for (const auto& [s, e] : copies[static_cast<std::size_t>(j)])
-        if (!holds(i, s)) {
-          auto& sub = *subdomains_[static_cast<std::size_t>(s)];
-          sub.cuts.push_back({e - sub.first_copy, i, k, true});
-        }
+      add_cuts(k, pairs[k].i, pairs[k].j, false);
+      add_cuts(k, pairs[k].j, pairs[k].i, true);
     }
     colour_subdomains();
   }

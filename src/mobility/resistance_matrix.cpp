@@ -46,19 +46,6 @@ void put_drag(double* stored) {
   for (int c = 0; c < 6; ++c) stored[7 * c] = (c < 3) ? 1.0 : 4.0 / 3.0;
 }
 
-/// Each particle's pairs in one role (α: i = p, or β: j = p), ascending.
-geometry::PairsByParticle pairs_in_role(int particles, std::span<const geometry::NeighbourPair> pairs, bool alpha) {
-  geometry::PairsByParticle by;
-  by.start.assign(static_cast<std::size_t>(particles) + 1, 0);
-  for (const auto& pr : pairs) ++by.start[static_cast<std::size_t>(alpha ? pr.i : pr.j) + 1];
-  for (std::size_t p = 0; p < static_cast<std::size_t>(particles); ++p) by.start[p + 1] += by.start[p];
-  by.pair.resize(pairs.size());
-  std::vector<int> fill(by.start.begin(), by.start.end() - 1);
-  for (std::size_t k = 0; k < pairs.size(); ++k)
-    by.pair[static_cast<std::size_t>(fill[static_cast<std::size_t>(alpha ? pairs[k].i : pairs[k].j)]++)] = k;
-  return by;
-}
-
 }  // namespace
 
 void ResistanceMatrix::set_pattern(int particles, std::span<const geometry::NeighbourPair> pairs, MatrixLayout layout) {
@@ -66,8 +53,8 @@ void ResistanceMatrix::set_pattern(int particles, std::span<const geometry::Neig
   particles_ = particles;
   pairs_.assign(pairs.begin(), pairs.end());
   pair_gap_.assign(pairs_.size(), std::numeric_limits<double>::infinity());
-  alpha_pairs_ = pairs_in_role(particles, pairs_, true);
-  beta_pairs_ = pairs_in_role(particles, pairs_, false);
+  alpha_pairs_ = geometry::pairs_by_particle(particles, pairs_, geometry::PairEnd::i);
+  beta_pairs_ = geometry::pairs_by_particle(particles, pairs_, geometry::PairEnd::j);
   diagonal_block_.resize(static_cast<std::size_t>(particles));
   upper_block_.resize(pairs_.size());
   lower_block_.assign(pairs_.size(), -1);

@@ -38,11 +38,13 @@ std::vector<NeighbourPair> cell_search_pairs(const ShearBox& box, std::span<cons
 
 /// Each particle's pairs as indices into a pair list, ascending (compressed rows): particle
 /// p's are pair[start[p] .. start[p + 1]) — the order in which a loop over the list meets them.
+/// `end` keeps all of p's pairs, or only those p is the i (or the j) of.
 struct PairsByParticle {
   std::vector<int> start;
   std::vector<std::size_t> pair;
 };
-PairsByParticle pairs_by_particle(int particles, std::span<const NeighbourPair> pairs);
+enum class PairEnd { both, i, j };
+PairsByParticle pairs_by_particle(int particles, std::span<const NeighbourPair> pairs, PairEnd end = PairEnd::both);
 
 class NeighbourList {
  public:
