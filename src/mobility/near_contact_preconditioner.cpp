@@ -398,17 +398,18 @@ bool NearContactPreconditioner::apply_in_team(const Eigen::VectorXd& r, Eigen::V
   }
   if (schwarz_ == SchwarzSweep::multiplicative) return apply_multiplicative_in_team(r, z);
   // Additive Schwarz: z = Σ_s R_sᵀ P_s⁻¹ R_s r, the subdomains shared out over the threads.
-  const int copies = static_cast<int>(copy_particle_.size());
   const int particles = static_cast<int>(copies_start_.size()) - 1;
   const int count = static_cast<int>(schedule_.size());
-#pragma omp for schedule(static)
-  for (int e = 0; e < copies; ++e) copy_rhs_.segment<6>(6 * e) = r.segment<6>(6 * copy_particle_[static_cast<std::size_t>(e)]);
 #pragma omp for schedule(dynamic, 1)
   for (int q = 0; q < count; ++q) {
     const int s = schedule_[static_cast<std::size_t>(q)];
     Subdomain& sub = *subdomains_[static_cast<std::size_t>(s)];
     const Eigen::Index offset = 6 * static_cast<Eigen::Index>(sub.first_copy);
-    if (!sub.solve(copy_rhs_.data() + offset, copy_solution_.data() + offset)) {
+    // R_s r gathered by the thread that solves it, into its own cache (no barrier of its own).
+    double* rhs = copy_rhs_.data() + offset;
+    const int* particle = copy_particle_.data() + sub.first_copy;
+    for (int e = 0; e < sub.copies; ++e) Eigen::Map<Vec6>(rhs + 6 * e) = r.segment<6>(6 * particle[e]);
+    if (!sub.solve(rhs, copy_solution_.data() + offset)) {
 #pragma omp critical(near_contact_failure)
       failed_subdomain_ = std::max(failed_subdomain_, s);
     }

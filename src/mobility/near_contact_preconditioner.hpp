@@ -71,8 +71,8 @@ class NearContactPreconditioner {
   /// z = P⁻¹ r.
   void apply(const Eigen::VectorXd& r, Eigen::VectorXd& z);
   /// The same, called by every thread of an enclosing parallel region, z sized by the caller:
-  /// the gather, the subdomain solves and the sum of the copies are `omp for` loops, each
-  /// closed by its barrier (a single factor is solved by one thread); the multiplicative
+  /// the subdomain solves (each gathering its own R_s r) and the sum of the copies are `omp
+  /// for` loops, each closed by its barrier (a single factor is solved by one thread); the multiplicative
   /// sweep is one `omp for` over each colour's subdomains per pass. Throws nothing; false,
   /// in every thread, when a triangular solve failed since the last clear_failure().
   bool apply_in_team(const Eigen::VectorXd& r, Eigen::VectorXd& z);
