@@ -10,3 +10,7 @@ target_link_libraries(lubdyn_benchmarks PRIVATE lubdyn_core benchmark::benchmark
 # The near-contact preconditioner's header is private to src/mobility (as for the tests).
 target_include_directories(lubdyn_benchmarks PRIVATE ${PROJECT_SOURCE_DIR}/src)
 target_compile_definitions(lubdyn_benchmarks PRIVATE LUBDYN_BENCH_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
+
+# What two threads can gain on the machine at hand (barrier, cache-line round trip, shared units).
+add_executable(lubdyn_thread_probe thread_probe.cpp)
+target_link_libraries(lubdyn_thread_probe PRIVATE benchmark::benchmark OpenMP::OpenMP_CXX)

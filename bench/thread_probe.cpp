@@ -1,0 +1,74 @@
+// What two threads of one process can gain on this machine, apart from lubdyn: the cost of an
+// OpenMP barrier, the round trip of one cache line between two threads, and whether two
+// threads each doing private work slow each other down. lubdyn's near-contact CG meets ~8
+// barriers per iteration and moves the vectors each iteration writes between the cores
+// (PERFORMANCE.md, "Two threads: what the machine allows"), so these bound what --threads 2
+// can give at a given N on a given machine.
+//   build/bench/lubdyn_thread_probe
+#include <benchmark/benchmark.h>
+#include <omp.h>
+
+#include <atomic>
+#include <vector>
+
+namespace {
+
+constexpr int kRounds = 1000;
+
+// kRounds OpenMP barriers of a team of two: per barrier, the time divided by kRounds.
+void BM_OmpBarrierTimes1000(benchmark::State& state) {
+  for (auto _ : state) {
+#pragma omp parallel num_threads(2)
+    for (int i = 0; i < kRounds; ++i) {
+#pragma omp barrier
+    }
+  }
+}
+BENCHMARK(BM_OmpBarrierTimes1000)->Unit(benchmark::kMicrosecond)->UseRealTime();
+
+// kRounds round trips of one cache line: each thread waits for the other's write to a shared
+// counter, then writes it back (acquire/release), so every round moves the line there and back.
+void BM_CacheLineRoundTripTimes1000(benchmark::State& state) {
+  alignas(64) std::atomic<int> turn{0};
+  for (auto _ : state) {
+    turn.store(0);
+#pragma omp parallel num_threads(2)
+    {
+      const int me = omp_get_thread_num();
+      for (int i = 0; i < kRounds; ++i) {
+        const int mine = 2 * i + me;
+        while (turn.load(std::memory_order_acquire) != mine) {
+        }
+        turn.store(mine + 1, std::memory_order_release);
+      }
+    }
+  }
+}
+BENCHMARK(BM_CacheLineRoundTripTimes1000)->Unit(benchmark::kMicrosecond)->UseRealTime();
+
+// Each of range(0) threads sums its own 24 kB array (in its core's L1) in four chains; with
+// two threads on two free cores the time equals that of one, and more means they share a
+// core's units or one runs elsewhere.
+void BM_PrivateWorkPerThread(benchmark::State& state) {
+  const int threads = static_cast<int>(state.range(0));
+  for (auto _ : state) {
+    double total = 0.0;
+#pragma omp parallel num_threads(threads) reduction(+ : total)
+    {
+      std::vector<double> v(3072, 1.0);
+      double s[4] = {0.0, 0.0, 0.0, 0.0};
+      for (int round = 0; round < 400; ++round) {
+        for (std::size_t i = 0; i < v.size(); i += 4)
+          for (int k = 0; k < 4; ++k) s[k] += v[i + static_cast<std::size_t>(k)];
+        benchmark::DoNotOptimize(v.data());
+      }
+      total += (s[0] + s[1]) + (s[2] + s[3]);
+    }
+    benchmark::DoNotOptimize(total);
+  }
+}
+BENCHMARK(BM_PrivateWorkPerThread)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+}  // namespace
+
+BENCHMARK_MAIN();
