@@ -30,6 +30,9 @@ namespace {
 void trace_step(const char* what, int iteration, double value) {
   std::fprintf(stderr, "cg %s %d %.17g\n", what, iteration, value);
 }
+// And per solve (validation/bench/cg_start_residual.sh): "cg-start ‖r₀‖/‖b‖" from the first
+// guess, "cg-end ITERATIONS".
+void trace_solve(const char* what, double value) { std::fprintf(stderr, "%s %.9g\n", what, value); }
 #endif
 
 SolveError not_converged(double relative_residual, long iterations) {
@@ -196,6 +199,10 @@ class NearContactCgSolver final : public MobilitySolver {
           return chunk_dot(rv, rv, f, l);
         }));
       }
+#ifdef LUBDYN_TRACE_CG
+#pragma omp single nowait
+      if (b_norm > 0.0) trace_solve("cg-start", r_norm / b_norm);
+#endif
       if (b_norm > 0.0 && r_norm > threshold) {
         failed = !preconditioner_.apply_in_team(residual_, z_);
         double rz = sums_(parity, [=](Eigen::Index f, Eigen::Index l) {
@@ -233,7 +240,12 @@ class NearContactCgSolver final : public MobilitySolver {
         }
       }
 #pragma omp single
-      out = {b_norm, r_norm, iteration, failed};
+      {
+        out = {b_norm, r_norm, iteration, failed};
+#ifdef LUBDYN_TRACE_CG
+        trace_solve("cg-end", iteration);
+#endif
+      }
     };
     if (in_parallel) {
 #pragma omp parallel

@@ -5,6 +5,9 @@
 #include <limits>
 #include <span>
 #include <string>
+#ifdef LUBDYN_TRACE_CG
+#include <cstdio>
+#endif
 
 #include "lubdyn/mobility/threading.hpp"
 
@@ -121,11 +124,27 @@ void SuspensionModel::assemble(double strain, const double* x) {
     // written in one pass in storage order, not zeroed in a pass of their own first.
     for (int p = 0; p < particles_; ++p) resistance_.reset_diagonal_to_drag(p);
     rhs_.setZero();
+#ifdef LUBDYN_TRACE_CG
+    // Diagnostics build: the pairs that crossed h = h_c since the last assembly (a jump of A,
+    // MODEL.md §2), −1 after a new neighbour list; validation/bench/cg_start_residual.sh.
+    int crossings = 0;
+#endif
     for (std::size_t k = 0; k < pairs.size() && total.coincident >= pairs.size(); ++k) {
+#ifdef LUBDYN_TRACE_CG
+      const bool was_inside = std::isfinite(resistance_.pair_gap(k));
+#endif
       resistance_.clear_pair(k);
       BothParticles sink{resistance_, rhs_, total, k, pairs[k].i, pairs[k].j};
       total.see(k, visit_pair_terms(k, strain, x, sink));
+#ifdef LUBDYN_TRACE_CG
+      crossings += was_inside != std::isfinite(resistance_.pair_gap(k));
+#endif
     }
+#ifdef LUBDYN_TRACE_CG
+    static std::int64_t traced_pattern = -1;  // the gaps before this assembly belong to this pattern
+    std::fprintf(stderr, "lubrication-crossings %d\n", resistance_.pattern_version() == traced_pattern ? crossings : -1);
+    traced_pattern = resistance_.pattern_version();
+#endif
   } else {
     // Particle by particle, split over the threads: each particle writes only its own block
     // column of A and its own force, so nothing races, and it takes its pairs in ascending
