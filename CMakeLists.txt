@@ -17,7 +17,7 @@ option(LUBDYN_FUZZ "Build the libFuzzer target of the config parser (needs clang
 # Diagnostics only (validation/bench/cg_spectrum.sh): the near-contact CG writes each
 # iteration's step lengths alpha and beta to stderr, from which the spectrum of the
 # preconditioned matrix is estimated. Off in every normal build.
-option(LUBDYN_TRACE_CG "Write the near-contact CG's alpha/beta per iteration to stderr" OFF)
+option(LUBDYN_TRACE_CG "Diagnostics: the near-contact CG's alpha/beta per iteration, first residual and iterations per solve, and the assembly's cutoff crossings, on stderr" OFF)
 if(LUBDYN_FUZZ)
   add_compile_options(-fsanitize=fuzzer-no-link)  # coverage for the fuzzer throughout the core
 endif()
