@@ -14,9 +14,10 @@ list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake")
 option(LUBDYN_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(LUBDYN_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(LUBDYN_FUZZ "Build the libFuzzer target of the config parser (needs clang)" OFF)
-# Diagnostics only (validation/bench/cg_spectrum.sh): the near-contact CG writes each
-# iteration's step lengths alpha and beta to stderr, from which the spectrum of the
-# preconditioned matrix is estimated. Off in every normal build.
+# Diagnostics only (validation/bench/cg_spectrum.sh, cg_start_residual.sh): the near-contact
+# CG writes each iteration's step lengths alpha and beta to stderr, from which the spectrum of
+# the preconditioned matrix is estimated, and each solve's first residual and iterations; the
+# one-thread assembly writes the pairs that crossed the lubrication cutoff. Off in every normal build.
 option(LUBDYN_TRACE_CG "Diagnostics: the near-contact CG's alpha/beta per iteration, first residual and iterations per solve, and the assembly's cutoff crossings, on stderr" OFF)
 if(LUBDYN_FUZZ)
   add_compile_options(-fsanitize=fuzzer-no-link)  # coverage for the fuzzer throughout the core

@@ -1,6 +1,6 @@
 // What two threads of one process can gain on this machine, apart from lubdyn: the cost of an
 // OpenMP barrier, the round trip of one cache line between two threads, and whether two
-// threads each doing private work slow each other down. lubdyn's near-contact CG meets ~8
+// threads each doing private work slow each other down. lubdyn's near-contact CG meets 7
 // barriers per iteration and moves the vectors each iteration writes between the cores
 // (PERFORMANCE.md, "Two threads: what the machine allows"), so these bound what --threads 2
 // can give at a given N on a given machine.
