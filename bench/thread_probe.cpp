@@ -1,9 +1,9 @@
 // What two threads of one process can gain on this machine, apart from lubdyn: the cost of an
 // OpenMP barrier, the round trip of one cache line between two threads, and whether two
-// threads each doing private work slow each other down. lubdyn's near-contact CG meets 7
-// barriers per iteration and moves the vectors each iteration writes between the cores
-// (PERFORMANCE.md, "Two threads: what the machine allows"), so these bound what --threads 2
-// can give at a given N on a given machine.
+// threads each doing private work slow each other down. lubdyn's near-contact CG with additive
+// subdomains meets 7 barriers per iteration and moves the vectors each iteration writes between
+// the cores (PERFORMANCE.md, "Two threads: what the machine allows"), so these are the overheads
+// to set against what a second thread saves at a given N on a given machine.
 //   build/bench/lubdyn_thread_probe
 #include <benchmark/benchmark.h>
 #include <omp.h>
@@ -29,6 +29,14 @@ BENCHMARK(BM_OmpBarrierTimes1000)->Unit(benchmark::kMicrosecond)->UseRealTime();
 // kRounds round trips of one cache line: each thread waits for the other's write to a shared
 // counter, then writes it back (acquire/release), so every round moves the line there and back.
 void BM_CacheLineRoundTripTimes1000(benchmark::State& state) {
+  int team = 0;
+#pragma omp parallel num_threads(2)
+#pragma omp single
+  team = omp_get_num_threads();
+  if (team != 2) {  // e.g. OMP_THREAD_LIMIT=1: the one thread would wait for a partner forever
+    state.SkipWithError("needs a team of two OpenMP threads");
+    return;
+  }
   alignas(64) std::atomic<int> turn{0};
   for (auto _ : state) {
     turn.store(0);
@@ -47,8 +55,8 @@ void BM_CacheLineRoundTripTimes1000(benchmark::State& state) {
 BENCHMARK(BM_CacheLineRoundTripTimes1000)->Unit(benchmark::kMicrosecond)->UseRealTime();
 
 // Each of range(0) threads sums its own 24 kB array (in its core's L1) in four chains; with
-// two threads on two free cores the time equals that of one, and more means they share a
-// core's units or one runs elsewhere.
+// two threads on two free cores the time equals that of one, and more means that they share a
+// core's units or that something else runs on one of the cores.
 void BM_PrivateWorkPerThread(benchmark::State& state) {
   const int threads = static_cast<int>(state.range(0));
   for (auto _ : state) {

@@ -201,7 +201,9 @@ class NearContactCgSolver final : public MobilitySolver {
       }
 #ifdef LUBDYN_TRACE_CG
 #pragma omp single nowait
-      if (b_norm > 0.0) trace_solve("cg-start", r_norm / b_norm);
+      {
+        if (b_norm > 0.0) trace_solve("cg-start", r_norm / b_norm);
+      }
 #endif
       if (b_norm > 0.0 && r_norm > threshold) {
         failed = !preconditioner_.apply_in_team(residual_, z_);

@@ -72,8 +72,8 @@ class NearContactPreconditioner {
   void apply(const Eigen::VectorXd& r, Eigen::VectorXd& z);
   /// The same, called by every thread of an enclosing parallel region, z sized by the caller:
   /// the subdomain solves (each gathering its own R_s r) and the sum of the copies are `omp
-  /// for` loops, each closed by its barrier (a single factor is solved by one thread); the multiplicative
-  /// sweep is one `omp for` over each colour's subdomains per pass. Throws nothing; false,
+  /// for` loops, each closed by its barrier (a single factor is solved by one thread); the
+  /// multiplicative sweep is one `omp for` over each colour's subdomains per pass. Throws nothing; false,
   /// in every thread, when a triangular solve failed since the last clear_failure().
   bool apply_in_team(const Eigen::VectorXd& r, Eigen::VectorXd& z);
   void clear_failure() { failed_subdomain_ = -1; }

@@ -141,7 +141,8 @@ void SuspensionModel::assemble(double strain, const double* x) {
 #endif
     }
 #ifdef LUBDYN_TRACE_CG
-    static std::int64_t traced_pattern = -1;  // the gaps before this assembly belong to this pattern
+    // The pattern the previous assembly's gaps belong to (one model per process, as in `lubdyn run`).
+    static std::int64_t traced_pattern = -1;
     std::fprintf(stderr, "lubrication-crossings %d\n", resistance_.pattern_version() == traced_pattern ? crossings : -1);
     traced_pattern = resistance_.pattern_version();
 #endif

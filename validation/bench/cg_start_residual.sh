@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Why the near-contact CG takes more iterations per solve at larger N: for each state, the
-# solves grouped by how many pairs crossed the lubrication cutoff since the previous step, with
+# solves grouped by how many pairs crossed the lubrication cutoff since the previous assembly, with
 # the median initial relative residual and the mean iterations (cg_start_residual.py). Builds the
 # diagnostics-only lubdyn of cg_spectrum.sh into build-trace/ (-DLUBDYN_TRACE_CG=ON) and reruns
 # each config on one thread as it is (the n_scaling.sh timing runs: 0.1 strain).
