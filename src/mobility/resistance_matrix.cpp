@@ -70,15 +70,9 @@ void ResistanceMatrix::set_pattern(int particles, std::span<const geometry::Neig
     column_start_.assign(static_cast<std::size_t>(particles) + 1, 0);
     for (int p = 0; p < particles; ++p) {
       const auto put = [&](int row) { column_rows_.push_back(row); return static_cast<int>(column_rows_.size()) - 1; };
-      for (int q = beta_pairs_.start[static_cast<std::size_t>(p)]; q < beta_pairs_.start[static_cast<std::size_t>(p) + 1]; ++q) {
-        const std::size_t k = beta_pairs_.pair[static_cast<std::size_t>(q)];
-        upper_block_[k] = put(pairs_[k].i);
-      }
+      for (std::size_t k : beta_pairs_.of(p)) upper_block_[k] = put(pairs_[k].i);
       diagonal_block_[static_cast<std::size_t>(p)] = put(p);
-      for (int q = alpha_pairs_.start[static_cast<std::size_t>(p)]; q < alpha_pairs_.start[static_cast<std::size_t>(p) + 1]; ++q) {
-        const std::size_t k = alpha_pairs_.pair[static_cast<std::size_t>(q)];
-        lower_block_[k] = put(pairs_[k].j);
-      }
+      for (std::size_t k : alpha_pairs_.of(p)) lower_block_[k] = put(pairs_[k].j);
       column_start_[static_cast<std::size_t>(p) + 1] = static_cast<int>(column_rows_.size());
     }
     values_.assign(36 * column_rows_.size(), 0.0);
@@ -198,15 +192,9 @@ void ResistanceMatrix::multiply_in_team(const Eigen::VectorXd& x, Eigen::VectorX
 #pragma omp for schedule(static)
   for (int p = 0; p < particles_; ++p) {
     Vec6 sum = Vec6::Zero();
-    for (int q = beta_pairs_.start[static_cast<std::size_t>(p)]; q < beta_pairs_.start[static_cast<std::size_t>(p) + 1]; ++q) {
-      const std::size_t k = beta_pairs_.pair[static_cast<std::size_t>(q)];
-      sum += block_transposed_times(block(upper_block_[k]), xv + 6 * pairs_[k].i);
-    }
+    for (std::size_t k : beta_pairs_.of(p)) sum += block_transposed_times(block(upper_block_[k]), xv + 6 * pairs_[k].i);
     sum += block_transposed_times(block(diagonal_block_[static_cast<std::size_t>(p)]), xv + 6 * p);
-    for (int q = alpha_pairs_.start[static_cast<std::size_t>(p)]; q < alpha_pairs_.start[static_cast<std::size_t>(p) + 1]; ++q) {
-      const std::size_t k = alpha_pairs_.pair[static_cast<std::size_t>(q)];
-      sum += block_times(block(upper_block_[k]), xv + 6 * pairs_[k].j);
-    }
+    for (std::size_t k : alpha_pairs_.of(p)) sum += block_times(block(upper_block_[k]), xv + 6 * pairs_[k].j);
     Eigen::Map<Vec6>(yv + 6 * p) = sum;
   }
 }
@@ -229,8 +217,7 @@ void ResistanceMatrix::reset_block_column_to_drag(int p) {
   if (layout_ == MatrixLayout::full) {
     std::fill(block(column_start_[static_cast<std::size_t>(p)]), block(column_start_[static_cast<std::size_t>(p) + 1]), 0.0);
   } else {
-    for (int q = beta_pairs_.start[static_cast<std::size_t>(p)]; q < beta_pairs_.start[static_cast<std::size_t>(p) + 1]; ++q)
-      std::fill_n(block(upper_block_[beta_pairs_.pair[static_cast<std::size_t>(q)]]), 36, 0.0);
+    for (std::size_t k : beta_pairs_.of(p)) std::fill_n(block(upper_block_[k]), 36, 0.0);
   }
   reset_diagonal_to_drag(p);
 }

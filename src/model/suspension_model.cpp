@@ -184,8 +184,7 @@ void SuspensionModel::assemble(double strain, const double* x) {
       for (int p = 0; p < particles_; ++p) {
         resistance_.reset_block_column_to_drag(p);
         Vec6 force = Vec6::Zero();
-        for (int q = pairs_of_particle_.start[static_cast<std::size_t>(p)]; q < pairs_of_particle_.start[static_cast<std::size_t>(p) + 1]; ++q) {
-          const std::size_t k = pairs_of_particle_.pair[static_cast<std::size_t>(q)];
+        for (std::size_t k : pairs_of_particle_.of(p)) {
           OneParticle sink{resistance_, force, scan, k, p, pairs[k].i == p};
           if (sink.alpha) resistance_.set_pair_gap(k, std::numeric_limits<double>::infinity());
           const double gap = visit_pair_terms(k, strain, x, sink);

@@ -42,6 +42,11 @@ std::vector<NeighbourPair> cell_search_pairs(const ShearBox& box, std::span<cons
 struct PairsByParticle {
   std::vector<int> start;
   std::vector<std::size_t> pair;
+  /// Particle p's pair indices, pair[start[p] .. start[p + 1]).
+  std::span<const std::size_t> of(int p) const {
+    const auto first = static_cast<std::size_t>(start[static_cast<std::size_t>(p)]);
+    return std::span<const std::size_t>(pair).subspan(first, static_cast<std::size_t>(start[static_cast<std::size_t>(p) + 1]) - first);
+  }
 };
 enum class PairEnd { both, i, j };
 PairsByParticle pairs_by_particle(int particles, std::span<const NeighbourPair> pairs, PairEnd end = PairEnd::both);
