@@ -17,8 +17,7 @@ for n in 250 859 2000 4000; do
 done
 states="${2:-$default_states}"
 py=/usr/bin/python3
-cmake -S . -B build-trace -DCMAKE_BUILD_TYPE=Release -DLUBDYN_TRACE_CG=ON -DLUBDYN_BUILD_TESTS=OFF > /dev/null
-cmake --build build-trace --target lubdyn -j "$(nproc)" > /dev/null
+bash validation/bench/build_trace.sh
 mkdir -p "$out"
 cases=()
 for config in $states; do

@@ -2,7 +2,7 @@
 # Why the near-contact CG takes more iterations per solve at larger N: for each state, the
 # solves grouped by how many pairs crossed the lubrication cutoff since the previous assembly, with
 # the median initial relative residual and the mean iterations (cg_start_residual.py). Builds the
-# diagnostics-only lubdyn of cg_spectrum.sh into build-trace/ (-DLUBDYN_TRACE_CG=ON) and reruns
+# diagnostics-only lubdyn into build-trace/ (build_trace.sh: -DLUBDYN_TRACE_CG=ON) and reruns
 # each config on one thread as it is (the n_scaling.sh timing runs: 0.1 strain).
 # Usage (repository root): bash validation/bench/cg_start_residual.sh [OUT=out/cg_start_residual] ["CONFIG ..."]
 set -euo pipefail
@@ -15,8 +15,7 @@ done
 states="${2:-$default_states}"
 [ -n "$states" ] || { echo "cg_start_residual.sh: no configs (run validation/bench/n_scaling.sh first)" >&2; exit 2; }
 py=/usr/bin/python3
-cmake -S . -B build-trace -DCMAKE_BUILD_TYPE=Release -DLUBDYN_TRACE_CG=ON -DLUBDYN_BUILD_TESTS=OFF > /dev/null
-cmake --build build-trace --target lubdyn -j "$(nproc)" > /dev/null
+bash validation/bench/build_trace.sh
 mkdir -p "$out"
 cases=()
 for config in $states; do
