@@ -5,6 +5,7 @@ configure_file(${PROJECT_SOURCE_DIR}/include/lubdyn/version.hpp.in
 # grouped by layer (see ARCHITECTURE.md), and the CLI on top.
 add_library(lubdyn_core
   geometry/neighbour_list.cpp
+  geometry/spatial_order.cpp
   physics/lubrication.cpp
   physics/contact.cpp
   mobility/resistance_matrix.cpp

@@ -3,9 +3,13 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 #include <random>
+#include <stdexcept>
+#include <tuple>
 
 #include "lubdyn/geometry/neighbour_list.hpp"
+#include "lubdyn/geometry/spatial_order.hpp"
 #include "lubdyn/simulation/initial_state.hpp"
 
 namespace lubdyn {
@@ -71,6 +75,36 @@ TEST(NeighbourList, VerletCriterionKeepsListComplete) {
   }
   EXPECT_GT(list.builds(), 3);  // the criterion did fire
   EXPECT_GT(checks, 1000);
+}
+
+// The slab numbering of A (geometry/spatial_order.hpp), worked by hand: L = 10, strain 0.5,
+// cells of 2.5. Particle 1 sits one box up in y (unwrapped): folded back it moves to y = 1
+// and, by the Lees–Edwards shift γL = 5, to x = 2 − 5 + 10 = 7, which puts it after particle
+// 2 (x = 5) in the same slab and column; without the shift (x = 2) it would come before.
+// Particle 0 (y = 9) is in the top slab, particle 3 in the first column (z = 1) of slab 0.
+TEST(SlabOrder, SortsBySlabColumnThenXOfTheFoldedPositions) {
+  const auto box = geometry::ShearBox::lees_edwards(10.0);
+  const std::vector<double> x = {1, 9, 1, 2, 11, 6, 5, 1, 6, 5, 1, 1};
+  EXPECT_EQ(geometry::slab_order(box, x, 0.5, 2.5), (std::vector<int>{3, 2, 1, 0}));
+  EXPECT_THROW(geometry::slab_order(box, x, 0.5, 0.0), std::invalid_argument);
+}
+
+// On a random suspension the numbering is a permutation whose (slab, column, x) keys,
+// recomputed here from the folded positions, never decrease: so each contiguous half of it
+// (a thread's static share) holds whole slabs but one, the split the threads rely on.
+TEST(SlabOrder, IsAPermutationSortedBySlabs) {
+  const auto box = geometry::ShearBox::lees_edwards(12.0);
+  const std::vector<double> x = random_points(300, 12.0, 5);  // unwrapped, up to a box outside
+  const double cell = 2.5, strain = 0.37;
+  const std::vector<int> order = geometry::slab_order(box, x, strain, cell);
+  std::vector<int> sorted = order;
+  std::sort(sorted.begin(), sorted.end());
+  for (int p = 0; p < 300; ++p) ASSERT_EQ(sorted[static_cast<std::size_t>(p)], p);
+  const auto key = [&](int p) {
+    const Vec3 r = box.wrap(Vec3(x[3 * p], x[3 * p + 1], x[3 * p + 2]), strain);
+    return std::make_tuple(std::floor(r.y() / cell), std::floor(r.z() / cell), r.x());
+  };
+  for (std::size_t s = 1; s < order.size(); ++s) EXPECT_LE(key(order[s - 1]), key(order[s])) << "position " << s;
 }
 
 }  // namespace

@@ -148,6 +148,35 @@ TEST_F(Restart, NearContactCgRunExtendedByResumeIsBitwiseIdentical) {
   EXPECT_EQ(j1.at("preconditioner_factorizations"), j2.at("preconditioner_factorizations"));
 }
 
+// The same from 256 particles, where A is numbered by slabs of the box
+// (suspension_model.cpp): the numbering follows the neighbour list's reference positions,
+// which the checkpoint holds, so the resumed run must number A, and round its sums, as the
+// uninterrupted one did (it fails when the restored pattern keeps the particles' numbering
+// instead: tried). ~267 particles (φ = 0.3, L = 15.5), subdomains of 100; short, since the
+// test also runs under the sanitizers: the part run stops at the checkpoint at 0.04.
+TEST_F(Restart, SlabNumberedRunExtendedByResumeIsBitwiseIdentical) {
+  const auto config = [](const fs::path& out, double strain) {
+    auto c = near_contact_config_for(out);
+    c["particles"]["box_length"] = 15.5;
+    c["solver"]["subdomain_size"] = 100;
+    c["run"] = {{"warmup_strain", 0.02}, {"strain", strain}, {"sample_interval", 0.01}, {"checkpoint_interval", 0.02}};
+    return c;
+  };
+  testing::write_text(base_ / "slab-whole.json", config(base_ / "slab-whole", 0.06).dump());
+  ASSERT_EQ(testing::run_lubdyn("run --quiet " + (base_ / "slab-whole.json").string(), base_).status, 0);
+  testing::write_text(base_ / "slab-part.json", config(base_ / "slab-part", 0.02).dump());
+  ASSERT_EQ(testing::run_lubdyn("run --quiet " + (base_ / "slab-part.json").string(), base_).status, 0);
+  testing::write_text(base_ / "slab-part.json", config(base_ / "slab-part", 0.06).dump());
+  const auto r = testing::run_lubdyn("run --quiet --resume " + (base_ / "slab-part.json").string(), base_);
+  ASSERT_EQ(r.status, 0) << r.err;
+  const auto j1 = read_summary(base_ / "slab-whole"), j2 = read_summary(base_ / "slab-part");
+  ASSERT_GE(j1.at("N").get<int>(), 256) << "below the slab numbering's threshold";
+  expect_same_datasets(base_ / "slab-whole", base_ / "slab-part",
+                       {"/particles/all/position/value", "/particles/all/velocity/value",
+                        "/particles/all/angular_velocity/value"});
+  EXPECT_EQ(j1.at("cg_iterations"), j2.at("cg_iterations"));
+}
+
 // The same after SIGKILL, with the near-contact CG, whose reused factor and extrapolated first
 // guess are not checkpointed: the resumed run must forget them exactly where the
 // uninterrupted one did. (It did not while a checkpoint recorded itself as still due: the
@@ -218,9 +247,10 @@ TEST(Threads, NearContactCgOnTwoThreadsIsBitwiseIdenticalToOne) {
 // The same for the assembly, which is shared over the threads only from 256 particles
 // (suspension_model.cpp): below that, as in the test above, both runs assemble pair by pair
 // on one thread. Here ~267 particles (φ = 0.3, L = 15.5), so the two-thread run assembles
-// particle by particle, each particle adding its pairs in ascending pair order, and must give
-// the one-thread pair loop's frames bit for bit (it fails when the particle loop takes its
-// pairs in descending order: the sums then round differently).
+// particle by particle, each particle adding its pairs in the order the pair loop meets them
+// (A's storage order; A numbered by slabs on both runs), and must give the one-thread pair
+// loop's frames bit for bit (it fails when the particle loop takes its pairs in descending
+// order: the sums then round differently).
 TEST(Threads, SharedAssemblyOnTwoThreadsIsBitwiseIdenticalToOne) {
   const fs::path base = testing::scratch_directory("threads-assembly");
   for (int threads : {1, 2}) {

@@ -1,7 +1,9 @@
 // The three mobility back-ends solve the same many-body system to the same answer.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <limits>
+#include <stdexcept>
 
 #include "lubdyn/model/suspension_model.hpp"
 #include "lubdyn/simulation/initial_state.hpp"
@@ -51,74 +53,106 @@ std::vector<double> stiff_test_system(double l) {
 }
 
 // The block storage of ResistanceMatrix, in both layouts (the upper triangle: one block per
-// pair; full: both triangles by block column), against a dense matrix built here from the
-// same blocks: matrix() (both triangles), the block accessors and the product. Blocks are not
-// symmetric, so a block stored or read transposed shows; pair (1, 2) is in the pattern but
-// holds zeros (outside h_c) after its block was filled and then cleared by clear_pair, and
-// pair (0, 3) is written block column by block column, as the threaded assembly does, so a
-// product that skipped a written block, or read another's, or a clear that missed an entry,
-// fails. Tolerance: each entry of the product sums up to 18 terms of order 1 in another
-// order than Eigen's dense product, a few ulps of the largest row sum. The two layouts'
-// products must agree bit for bit (the pairs are sorted by (i, j), as the neighbour list
-// gives them; resistance_matrix.hpp), and on several threads too: Threads.* in
-// test_restart.cpp, whose runs use both layouts and both loops inside CG.
+// pair; full: both triangles by block column) and two numberings of A (the particles' own;
+// a permutation that swaps the ends of pairs 0, 1 and 3 and stores the pairs in the order
+// 0, 2, 1, 3), against a dense matrix built here from the same blocks in the particles'
+// numbering and permuted: matrix() (both triangles), the block accessors and the product.
+// Blocks are not symmetric, so a block stored or read transposed, or put at the wrong
+// particle's row, shows; pair (1, 2) is in the pattern but holds zeros (outside h_c) after
+// its block was filled and then cleared by clear_pair, and pair (0, 3) is written block
+// column by block column, as the threaded assembly does, so a product that skipped a
+// written block, or read another's, or a clear that missed an entry, fails. Tolerance: each
+// entry of the product sums up to 18 terms of order 1 in another order than Eigen's dense
+// product, a few ulps of the largest row sum. Within a numbering the two layouts' products
+// must agree bit for bit (the pairs are summed in (s, t) order in both; resistance_matrix.hpp),
+// and on several threads too: Threads.* in test_restart.cpp, whose runs use both layouts,
+// both loops inside CG and, from 256 particles, a numbering by slabs.
 TEST(ResistanceMatrix, BlockStorageAndProductMatchDenseMatrix) {
   const std::vector<geometry::NeighbourPair> pairs = {{0, 1}, {0, 3}, {1, 2}, {2, 3}};
-  Eigen::VectorXd product[2];
-  for (const auto layout : {mobility::MatrixLayout::upper, mobility::MatrixLayout::full}) {
-    SCOPED_TRACE(layout == mobility::MatrixLayout::upper ? "upper layout" : "full layout");
-    mobility::ResistanceMatrix a;
-    a.set_pattern(4, pairs, layout);
-    a.reset_to_drag();
-    Eigen::MatrixXd dense = Eigen::MatrixXd::Zero(24, 24);
-    for (int p = 0; p < 4; ++p) dense.block<6, 6>(6 * p, 6 * p) = drag_block();
-    std::srand(11);
-    const auto symmetric = [] { const Mat6 m = Mat6::Random(); return Mat6(m + m.transpose()); };
-    for (std::size_t k : {std::size_t{0}, std::size_t{3}}) {  // pair by pair
-      const int i = pairs[k].i, j = pairs[k].j;
-      const Mat6 aa = symmetric(), bb = symmetric(), ab = Mat6::Random();
-      a.add_pair(k, aa, ab, bb, 0.1);
-      dense.block<6, 6>(6 * i, 6 * i) += aa;
-      dense.block<6, 6>(6 * j, 6 * j) += bb;
-      dense.block<6, 6>(6 * i, 6 * j) += ab;
-      dense.block<6, 6>(6 * j, 6 * i) += ab.transpose();
+  const std::vector<std::vector<int>> numberings = {{}, {1, 3, 0, 2}};
+  for (const auto& order : numberings) {
+    SCOPED_TRACE(order.empty() ? "the particles' numbering" : "numbered 1, 3, 0, 2");
+    // P: row block s of P·A·Pᵀ is the particle order[s]'s.
+    Eigen::MatrixXd permutation = Eigen::MatrixXd::Zero(24, 24);
+    for (int s = 0; s < 4; ++s)
+      permutation.block<6, 6>(6 * s, 6 * (order.empty() ? s : order[static_cast<std::size_t>(s)])).setIdentity();
+    Eigen::VectorXd product[2];
+    for (const auto layout : {mobility::MatrixLayout::upper, mobility::MatrixLayout::full}) {
+      SCOPED_TRACE(layout == mobility::MatrixLayout::upper ? "upper layout" : "full layout");
+      mobility::ResistanceMatrix a;
+      a.set_pattern(4, pairs, layout, order);
+      a.reset_to_drag();
+      Eigen::MatrixXd dense = Eigen::MatrixXd::Zero(24, 24);
+      for (int p = 0; p < 4; ++p) dense.block<6, 6>(6 * p, 6 * p) = drag_block();
+      std::srand(11);
+      const auto symmetric = [] { const Mat6 m = Mat6::Random(); return Mat6(m + m.transpose()); };
+      for (std::size_t k : {std::size_t{0}, std::size_t{3}}) {  // pair by pair
+        const int i = pairs[k].i, j = pairs[k].j;
+        const Mat6 aa = symmetric(), bb = symmetric(), ab = Mat6::Random();
+        a.add_pair(k, aa, ab, bb, 0.1);
+        dense.block<6, 6>(6 * i, 6 * i) += aa;
+        dense.block<6, 6>(6 * j, 6 * j) += bb;
+        dense.block<6, 6>(6 * i, 6 * j) += ab;
+        dense.block<6, 6>(6 * j, 6 * i) += ab.transpose();
+      }
+      a.add_pair(2, Mat6::Zero(), Mat6::Random(), Mat6::Zero(), 0.3);  // then cleared:
+      a.clear_pair(2);                                                   // zeros, gap +∞
+      {  // pair (0, 3) block column by block column
+        const Mat6 aa = symmetric(), bb = symmetric(), ab = Mat6::Random();
+        a.add_diagonal(0, aa);
+        a.add_pair_block_in_column(1, 0, ab.transpose());  // block (3, 0) of column 0
+        a.set_pair_gap(1, 0.2);
+        a.add_diagonal(3, bb);
+        a.add_pair_block_in_column(1, 3, ab);  // block (0, 3) of column 3
+        dense.block<6, 6>(0, 0) += aa;
+        dense.block<6, 6>(18, 18) += bb;
+        dense.block<6, 6>(0, 18) += ab;
+        dense.block<6, 6>(18, 0) += ab.transpose();
+      }
+      const Eigen::MatrixXd numbered = permutation * dense * permutation.transpose();
+      EXPECT_EQ(Eigen::MatrixXd(a.matrix()), numbered);
+      for (int s = 0; s < 4; ++s) EXPECT_EQ(a.diagonal_block(s), Mat6(numbered.block<6, 6>(6 * s, 6 * s)));
+      for (std::size_t k = 0; k < pairs.size(); ++k) {
+        const int s = a.position(pairs[k].i), t = a.position(pairs[k].j);
+        EXPECT_EQ(a.pairs()[k], (geometry::NeighbourPair{std::min(s, t), std::max(s, t)})) << "pair " << k;
+        EXPECT_EQ(a.lower_pair_block(k), Mat6(numbered.block<6, 6>(6 * a.pairs()[k].j, 6 * a.pairs()[k].i))) << "pair " << k;
+      }
+      EXPECT_EQ(a.pair_gap(2), std::numeric_limits<double>::infinity());
+      EXPECT_EQ(a.pair_gap(1), 0.2);
+      std::srand(12);
+      const Eigen::VectorXd x = Eigen::VectorXd::Random(24);
+      Eigen::VectorXd& y = product[layout == mobility::MatrixLayout::full];
+      y.resize(24);
+      a.multiply(x, y);
+      const double largest_row_sum = dense.cwiseAbs().rowwise().sum().maxCoeff();
+      EXPECT_LT((y - numbered * x).lpNorm<Eigen::Infinity>(), 1e-14 * largest_row_sum);
+      // A block column's reset zeroes what the layout stores of it (full: every block of the
+      // column; upper: those above the diagonal) and puts the drag back.
+      a.reset_block_column_to_drag(3);
+      const Eigen::MatrixXd reset(a.matrix());
+      const int c = a.position(3);
+      EXPECT_EQ((Mat6(reset.block<6, 6>(6 * c, 6 * c))), drag_block());
+      for (std::size_t k : {std::size_t{1}, std::size_t{3}}) {  // (0, 3), (2, 3)
+        const int row = a.position(pairs[k].i);
+        const bool stored_in_column = layout == mobility::MatrixLayout::full || row < c;
+        EXPECT_EQ((reset.block<6, 6>(6 * row, 6 * c).norm() == 0.0), stored_in_column) << "pair " << k;
+      }
+      const int r0 = a.position(0), r1 = a.position(1);  // pair (0, 1) kept
+      EXPECT_EQ((Mat6(reset.block<6, 6>(6 * r0, 6 * r1))), (Mat6(numbered.block<6, 6>(6 * r0, 6 * r1))));
     }
-    a.add_pair(2, Mat6::Zero(), Mat6::Random(), Mat6::Zero(), 0.3);  // then cleared:
-    a.clear_pair(2);                                                   // zeros, gap +∞
-    {  // pair (0, 3) block column by block column
-      const Mat6 aa = symmetric(), bb = symmetric(), ab = Mat6::Random();
-      a.add_diagonal(0, aa);
-      a.add_pair_block_in_column(1, 0, ab.transpose());  // block (3, 0) of column 0
-      a.set_pair_gap(1, 0.2);
-      a.add_diagonal(3, bb);
-      a.add_pair_block_in_column(1, 3, ab);  // block (0, 3) of column 3
-      dense.block<6, 6>(0, 0) += aa;
-      dense.block<6, 6>(18, 18) += bb;
-      dense.block<6, 6>(0, 18) += ab;
-      dense.block<6, 6>(18, 0) += ab.transpose();
-    }
-    EXPECT_EQ(Eigen::MatrixXd(a.matrix()), dense);
-    for (int p = 0; p < 4; ++p) EXPECT_EQ(a.diagonal_block(p), Mat6(dense.block<6, 6>(6 * p, 6 * p)));
-    for (std::size_t k = 0; k < pairs.size(); ++k)
-      EXPECT_EQ(a.lower_pair_block(k), Mat6(dense.block<6, 6>(6 * pairs[k].j, 6 * pairs[k].i))) << "pair " << k;
-    EXPECT_EQ(a.pair_gap(2), std::numeric_limits<double>::infinity());
-    EXPECT_EQ(a.pair_gap(1), 0.2);
-    std::srand(12);
-    const Eigen::VectorXd x = Eigen::VectorXd::Random(24);
-    Eigen::VectorXd& y = product[layout == mobility::MatrixLayout::full];
-    y.resize(24);
-    a.multiply(x, y);
-    const double largest_row_sum = dense.cwiseAbs().rowwise().sum().maxCoeff();
-    EXPECT_LT((y - dense * x).lpNorm<Eigen::Infinity>(), 1e-14 * largest_row_sum);
-    // A block column's reset zeroes what the layout stores of it and puts the drag back.
-    a.reset_block_column_to_drag(3);
-    const Eigen::MatrixXd reset(a.matrix());
-    EXPECT_EQ((Mat6(reset.block<6, 6>(18, 18))), drag_block());
-    EXPECT_EQ((reset.block<6, 6>(0, 18).norm()), 0.0);   // block (0, 3)
-    EXPECT_EQ((reset.block<6, 6>(12, 18).norm()), 0.0);  // block (2, 3)
-    EXPECT_EQ((Mat6(reset.block<6, 6>(0, 6))), (Mat6(dense.block<6, 6>(0, 6))));  // pair (0, 1) kept
+    EXPECT_TRUE(product[0] == product[1]) << "the layouts' products differ in their bits";
   }
-  EXPECT_TRUE(product[0] == product[1]) << "the layouts' products differ in their bits";
+}
+
+// A numbering that is not a permutation of the particles is refused with a message.
+TEST(ResistanceMatrix, RejectsANumberingThatIsNotAPermutation) {
+  const std::vector<geometry::NeighbourPair> pairs = {{0, 1}};
+  mobility::ResistanceMatrix a;
+  EXPECT_THROW(a.set_pattern(3, pairs, mobility::MatrixLayout::upper, std::vector<int>{0, 1}), std::invalid_argument);
+  EXPECT_THROW(a.set_pattern(3, pairs, mobility::MatrixLayout::upper, std::vector<int>{0, 1, 1}), std::invalid_argument);
+  EXPECT_THROW(a.set_pattern(3, pairs, mobility::MatrixLayout::full, std::vector<int>{0, 3, 1}), std::invalid_argument);
+  EXPECT_NO_THROW(a.set_pattern(3, pairs, mobility::MatrixLayout::full, std::vector<int>{2, 0, 1}));
+  EXPECT_EQ(a.position(0), 1);
 }
 
 // Two coincident spheres stop the assembly with a fault naming them. The pair loop stops at

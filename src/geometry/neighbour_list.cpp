@@ -16,7 +16,8 @@ int positive_mod(int a, int b) { return ((a % b) + b) % b; }
 
 }  // namespace
 
-PairsByParticle pairs_by_particle(int particles, std::span<const NeighbourPair> pairs, PairEnd end) {
+PairsByParticle pairs_by_particle(int particles, std::span<const NeighbourPair> pairs, PairEnd end,
+                                  std::span<const std::size_t> visit) {
   const bool by_i = end != PairEnd::j, by_j = end != PairEnd::i;
   PairsByParticle by;
   by.start.assign(static_cast<std::size_t>(particles) + 1, 0);
@@ -27,7 +28,8 @@ PairsByParticle pairs_by_particle(int particles, std::span<const NeighbourPair> 
   for (std::size_t p = 0; p < static_cast<std::size_t>(particles); ++p) by.start[p + 1] += by.start[p];
   by.pair.resize(static_cast<std::size_t>(by.start.back()));
   std::vector<int> fill(by.start.begin(), by.start.end() - 1);
-  for (std::size_t k = 0; k < pairs.size(); ++k) {
+  for (std::size_t q = 0; q < pairs.size(); ++q) {
+    const std::size_t k = visit.empty() ? q : visit[q];
     if (by_i) by.pair[static_cast<std::size_t>(fill[static_cast<std::size_t>(pairs[k].i)]++)] = k;
     if (by_j) by.pair[static_cast<std::size_t>(fill[static_cast<std::size_t>(pairs[k].j)]++)] = k;
   }

@@ -86,7 +86,18 @@ bool NearContactPreconditioner::pattern_is_stale(const ResistanceMatrix& a) cons
 void NearContactPreconditioner::build_subdomain_copies(const ResistanceMatrix& a) {
   const auto pairs = a.pairs();
   const int particles = a.particles();
-  const std::vector<int> core = grow_subdomains(particles, pairs, subdomain_size_);
+  // Grown on the particles' own numbering, whatever A's (grow_subdomains depends on the
+  // order it meets the particles in), so that A's numbering changes where the data sit and
+  // not how the subdomains are cut.
+  const std::span<const int> order = a.order();
+  std::vector<geometry::NeighbourPair> particle_pairs(pairs.size());
+  for (std::size_t k = 0; k < pairs.size(); ++k) {
+    const int p = order[static_cast<std::size_t>(pairs[k].i)], q = order[static_cast<std::size_t>(pairs[k].j)];
+    particle_pairs[k] = {std::min(p, q), std::max(p, q)};
+  }
+  const std::vector<int> grown = grow_subdomains(particles, particle_pairs, subdomain_size_);
+  std::vector<int> core(grown.size());
+  for (std::size_t s = 0; s < core.size(); ++s) core[s] = grown[static_cast<std::size_t>(order[s])];
   const int count = particles > 0 ? *std::max_element(core.begin(), core.end()) + 1 : 0;
   // Each subdomain: its core particles plus every particle coupled to one of them, so that
   // every coupled pair lies whole inside at least one subdomain.
@@ -172,6 +183,19 @@ void NearContactPreconditioner::build_subdomain_copies(const ResistanceMatrix& a
   std::stable_sort(schedule_.begin(), schedule_.end(), [this](int x, int y) {
     return subdomains_[static_cast<std::size_t>(x)]->copies > subdomains_[static_cast<std::size_t>(y)]->copies;
   });
+  // Additive Schwarz: the subdomains by the mean block row of their copies, i.e. by slab
+  // when A is numbered by slabs, so that each thread takes a run of neighbouring ones.
+  std::vector<double> mean_row(subdomains_.size(), 0.0);
+  for (std::size_t s = 0; s < subdomains_.size(); ++s) {
+    const Subdomain& sub = *subdomains_[s];
+    double sum = 0.0;
+    for (int e = 0; e < sub.copies; ++e) sum += copy_particle_[static_cast<std::size_t>(sub.first_copy + e)];
+    mean_row[s] = sub.copies > 0 ? sum / sub.copies : 0.0;
+  }
+  by_position_.resize(subdomains_.size());
+  for (std::size_t s = 0; s < by_position_.size(); ++s) by_position_[s] = static_cast<int>(s);
+  std::stable_sort(by_position_.begin(), by_position_.end(),
+                   [&mean_row](int x, int y) { return mean_row[static_cast<std::size_t>(x)] < mean_row[static_cast<std::size_t>(y)]; });
 }
 
 void NearContactPreconditioner::colour_subdomains() {
@@ -337,10 +361,10 @@ void NearContactPreconditioner::update(const ResistanceMatrix& a) {
     return sub.factorize();
   });
   if (failed >= 0) {
-    // The failing column as a particle's row: copy minor / 6 of that subdomain.
+    // The failing column as a particle: copy minor / 6 of that subdomain, a row of A.
     const Subdomain& sub = *subdomains_[static_cast<std::size_t>(failed)];
     const std::size_t copy = static_cast<std::size_t>(sub.first_copy) + sub.factor->minor / 6;
-    const int particle = copy < copy_particle_.size() ? copy_particle_[copy] : -1;
+    const int particle = copy < copy_particle_.size() ? a.order()[static_cast<std::size_t>(copy_particle_[copy])] : -1;
     throw SolveError("near-contact preconditioner is not positive definite (particle " + std::to_string(particle) +
                      ", subdomain " + std::to_string(failed) + ")");
   }
@@ -399,10 +423,16 @@ bool NearContactPreconditioner::apply_in_team(const Eigen::VectorXd& r, Eigen::V
   if (schwarz_ == SchwarzSweep::multiplicative) return apply_multiplicative_in_team(r, z);
   // Additive Schwarz: z = Σ_s R_sᵀ P_s⁻¹ R_s r, the subdomains shared out over the threads.
   const int particles = static_cast<int>(copies_start_.size()) - 1;
-  const int count = static_cast<int>(schedule_.size());
-#pragma omp for schedule(dynamic, 1)
+  // Each thread one contiguous run of by_position_ (a static schedule): with A numbered by
+  // slabs, the subdomains of its own slab, whose r it reads and whose copies it sums in the
+  // loop after, mostly in its own cache. Against the dynamic schedule, largest first, on two
+  // threads: 0.92× the time at N = 4000, 1.00× at N = 859; a split balanced by the copies
+  // instead of their count: 1.00× and 1.03× (PERFORMANCE.md, "A numbered by slabs"). Who
+  // solves a subdomain does not change the bits.
+  const int count = static_cast<int>(by_position_.size());
+#pragma omp for schedule(static)
   for (int q = 0; q < count; ++q) {
-    const int s = schedule_[static_cast<std::size_t>(q)];
+    const int s = by_position_[static_cast<std::size_t>(q)];
     Subdomain& sub = *subdomains_[static_cast<std::size_t>(s)];
     const Eigen::Index offset = 6 * static_cast<Eigen::Index>(sub.first_copy);
     // R_s r gathered by the thread that solves it, into its own cache (no barrier of its own).

@@ -4,6 +4,9 @@
 
 #include <algorithm>
 #include <limits>
+#include <numeric>
+#include <stdexcept>
+#include <string>
 
 namespace lubdyn::mobility {
 namespace {
@@ -48,13 +51,40 @@ void put_drag(double* stored) {
 
 }  // namespace
 
-void ResistanceMatrix::set_pattern(int particles, std::span<const geometry::NeighbourPair> pairs, MatrixLayout layout) {
+void ResistanceMatrix::set_pattern(int particles, std::span<const geometry::NeighbourPair> pairs, MatrixLayout layout,
+                                   std::span<const int> order) {
   layout_ = layout;
   particles_ = particles;
-  pairs_.assign(pairs.begin(), pairs.end());
+  const auto n = static_cast<std::size_t>(particles);
+  if (!order.empty() && order.size() != n)
+    throw std::invalid_argument("ResistanceMatrix: the numbering has " + std::to_string(order.size()) +
+                                " entries for " + std::to_string(particles) + " particles");
+  order_.resize(n);
+  position_.assign(n, -1);
+  for (std::size_t s = 0; s < n; ++s) {
+    const int p = order.empty() ? static_cast<int>(s) : order[s];
+    if (p < 0 || p >= particles || position_[static_cast<std::size_t>(p)] >= 0)
+      throw std::invalid_argument("ResistanceMatrix: the numbering is not a permutation of the particles");
+    order_[s] = p;
+    position_[static_cast<std::size_t>(p)] = static_cast<int>(s);
+  }
+  pairs_.resize(pairs.size());
+  swapped_.resize(pairs.size());
+  for (std::size_t k = 0; k < pairs.size(); ++k) {
+    const int s = position(pairs[k].i), t = position(pairs[k].j);
+    swapped_[k] = s > t;
+    pairs_[k] = {std::min(s, t), std::max(s, t)};
+  }
+  // Stored, and summed by the product, in (s, t) order: the sums of multiply() then agree
+  // across the layouts and thread counts whatever the order of the model's pairs.
+  storage_order_.resize(pairs_.size());
+  std::iota(storage_order_.begin(), storage_order_.end(), std::size_t{0});
+  std::stable_sort(storage_order_.begin(), storage_order_.end(), [this](std::size_t a, std::size_t b) {
+    return pairs_[a].i != pairs_[b].i ? pairs_[a].i < pairs_[b].i : pairs_[a].j < pairs_[b].j;
+  });
   pair_gap_.assign(pairs_.size(), std::numeric_limits<double>::infinity());
-  alpha_pairs_ = geometry::pairs_by_particle(particles, pairs_, geometry::PairEnd::i);
-  beta_pairs_ = geometry::pairs_by_particle(particles, pairs_, geometry::PairEnd::j);
+  alpha_pairs_ = geometry::pairs_by_particle(particles, pairs_, geometry::PairEnd::i, storage_order_);
+  beta_pairs_ = geometry::pairs_by_particle(particles, pairs_, geometry::PairEnd::j, storage_order_);
   diagonal_block_.resize(static_cast<std::size_t>(particles));
   upper_block_.resize(pairs_.size());
   lower_block_.assign(pairs_.size(), -1);
@@ -62,7 +92,9 @@ void ResistanceMatrix::set_pattern(int particles, std::span<const geometry::Neig
   column_rows_.clear();
   if (layout == MatrixLayout::upper) {
     for (int p = 0; p < particles; ++p) diagonal_block_[static_cast<std::size_t>(p)] = p;
-    for (std::size_t k = 0; k < pairs_.size(); ++k) upper_block_[k] = particles + static_cast<int>(k);
+    // Pair blocks in storage order, which is also the order of alpha_pairs_.pair: the
+    // pairwise product streams them by its position q in that list.
+    for (std::size_t q = 0; q < pairs_.size(); ++q) upper_block_[storage_order_[q]] = particles + static_cast<int>(q);
     values_.assign(36 * (static_cast<std::size_t>(particles) + pairs_.size()), 0.0);
   } else {
     // Block column p: the pairs p is j of (rows i < p), its diagonal, the pairs p is i of
@@ -161,7 +193,7 @@ void ResistanceMatrix::multiply_pairwise(const double* x, double* y) const {
     for (int q = alpha_start[p]; q < alpha_start[p + 1]; ++q) {
       const std::size_t k = alpha_pair[q];
       const int j = pairs_[k].j;
-      const double* bk = pair_blocks + 36 * k;
+      const double* bk = pair_blocks + 36 * static_cast<std::size_t>(q);  // = block(upper_block_[k])
       yp += block_times(bk, x + 6 * j);
       Eigen::Map<Vec6>(y + 6 * j) += block_transposed_times(bk, xp);
     }
@@ -202,10 +234,16 @@ void ResistanceMatrix::multiply_in_team(const Eigen::VectorXd& x, Eigen::VectorX
 void ResistanceMatrix::reset_to_drag() {
   std::fill(values_.begin(), values_.end(), 0.0);
   std::fill(pair_gap_.begin(), pair_gap_.end(), std::numeric_limits<double>::infinity());
-  for (int p = 0; p < particles_; ++p) reset_diagonal_to_drag(p);
+  for (int s = 0; s < particles_; ++s) reset_diagonal_at(s);
 }
 
-void ResistanceMatrix::reset_diagonal_to_drag(int p) { put_drag(block(diagonal_block_[static_cast<std::size_t>(p)])); }
+void ResistanceMatrix::reset_diagonal_at(int s) { put_drag(block(diagonal_block_[static_cast<std::size_t>(s)])); }
+
+void ResistanceMatrix::add_diagonal_at(int s, const Mat6& values) {
+  add_row_major(block(diagonal_block_[static_cast<std::size_t>(s)]), values);
+}
+
+void ResistanceMatrix::reset_diagonal_to_drag(int p) { reset_diagonal_at(position(p)); }
 
 void ResistanceMatrix::clear_pair(std::size_t k) {
   std::fill_n(block(upper_block_[k]), 36, 0.0);
@@ -214,24 +252,24 @@ void ResistanceMatrix::clear_pair(std::size_t k) {
 }
 
 void ResistanceMatrix::reset_block_column_to_drag(int p) {
+  const int s = position(p);
   if (layout_ == MatrixLayout::full) {
-    std::fill(block(column_start_[static_cast<std::size_t>(p)]), block(column_start_[static_cast<std::size_t>(p) + 1]), 0.0);
+    std::fill(block(column_start_[static_cast<std::size_t>(s)]), block(column_start_[static_cast<std::size_t>(s) + 1]), 0.0);
   } else {
-    for (std::size_t k : beta_pairs_.of(p)) std::fill_n(block(upper_block_[k]), 36, 0.0);
+    for (std::size_t k : beta_pairs_.of(s)) std::fill_n(block(upper_block_[k]), 36, 0.0);
   }
-  reset_diagonal_to_drag(p);
+  reset_diagonal_at(s);
 }
 
-void ResistanceMatrix::add_diagonal(int p, const Mat6& values) {
-  add_row_major(block(diagonal_block_[static_cast<std::size_t>(p)]), values);
-}
+void ResistanceMatrix::add_diagonal(int p, const Mat6& values) { add_diagonal_at(position(p), values); }
 
 void ResistanceMatrix::add_pair_block_in_column(std::size_t k, int p, const Mat6& values) {
-  if (p == pairs_[k].j) add_row_major(block(upper_block_[k]), values);
+  // Column position(p): the block above the diagonal when p holds the pair's larger row.
+  if (position(p) == pairs_[k].j) add_row_major(block(upper_block_[k]), values);
   else if (lower_block_[k] >= 0) add_row_major(block(lower_block_[k]), values);
 }
 
-Mat6 ResistanceMatrix::diagonal_block(int p) const { return read_row_major(block(diagonal_block_[static_cast<std::size_t>(p)])); }
+Mat6 ResistanceMatrix::diagonal_block(int s) const { return read_row_major(block(diagonal_block_[static_cast<std::size_t>(s)])); }
 
 Mat6 ResistanceMatrix::lower_pair_block(std::size_t k) const {
   if (lower_block_[k] >= 0) return read_row_major(block(lower_block_[k]));
@@ -239,12 +277,20 @@ Mat6 ResistanceMatrix::lower_pair_block(std::size_t k) const {
 }
 
 void ResistanceMatrix::add_pair(std::size_t k, const Mat6& aa, const Mat6& ab, const Mat6& bb, double gap) {
+  // In A's numbering the pair is (s, t) = (i, j), or (j, i) when swapped: then the block
+  // above the diagonal, (s, t), is (j, i) = abᵀ.
   const auto& pr = pairs_[k];
+  const bool swapped = swapped_[k] != 0;
   pair_gap_[k] = gap;
-  add_diagonal(pr.i, aa);
-  add_row_major(block(upper_block_[k]), ab);
-  if (lower_block_[k] >= 0) add_row_major(block(lower_block_[k]), ab.transpose());
-  add_diagonal(pr.j, bb);
+  add_diagonal_at(pr.i, swapped ? bb : aa);
+  if (swapped) {
+    add_row_major(block(upper_block_[k]), ab.transpose());
+    if (lower_block_[k] >= 0) add_row_major(block(lower_block_[k]), ab);
+  } else {
+    add_row_major(block(upper_block_[k]), ab);
+    if (lower_block_[k] >= 0) add_row_major(block(lower_block_[k]), ab.transpose());
+  }
+  add_diagonal_at(pr.j, swapped ? aa : bb);
 }
 
 }  // namespace lubdyn::mobility

@@ -9,6 +9,7 @@
 #include <cstdio>
 #endif
 
+#include "lubdyn/geometry/spatial_order.hpp"
 #include "lubdyn/mobility/threading.hpp"
 
 namespace lubdyn::model {
@@ -51,9 +52,22 @@ void SuspensionModel::set_resistance_pattern() {
   // Both triangles when the assembly and the products are shared over threads, each
   // thread then writing and reading its own block columns; one block per pair otherwise
   // (resistance_matrix.hpp). Fixed here, with the pattern, so that assemble() below matches.
-  const bool shared = mobility::available_threads() > 1 && particles_ >= 256;
-  resistance_.set_pattern(particles_, pairs, shared ? mobility::MatrixLayout::full : mobility::MatrixLayout::upper);
-  pairs_of_particle_ = geometry::pairs_by_particle(particles_, pairs);
+  const bool large = particles_ >= kSharedAssemblyFrom;
+  const bool shared = mobility::available_threads() > 1 && large;
+  // A numbered by slabs of the box (geometry/spatial_order.hpp), so that each thread's share
+  // of the solve's loops is one slab; from the reference positions of the neighbour list, so
+  // that a run restored from a snapshot (which rebuilds the list from them) numbers A the
+  // same. On every thread count alike: the answer must not depend on it.
+  std::vector<int> order;
+  if (large)
+    order = geometry::slab_order(box_, neighbours_.reference_positions(), neighbours_.reference_strain(),
+                                 neighbours_.list_cutoff());
+  resistance_.set_pattern(particles_, pairs, shared ? mobility::MatrixLayout::full : mobility::MatrixLayout::upper,
+                          order);
+  // Each particle's pairs in the order the pair-by-pair assembly meets them (A's storage
+  // order), so that both assemblies add a particle's terms in the same order.
+  pairs_of_particle_ = geometry::pairs_by_particle(particles_, pairs, geometry::PairEnd::both,
+                                                   resistance_.pairs_in_storage_order());
 }
 
 template <class Sink>
@@ -102,7 +116,7 @@ void SuspensionModel::assemble(double strain, const double* x) {
       Eigen::VectorXd& rhs;
       PairScan& scan;
       std::size_t k;
-      int i, j;
+      int i, j;  // the particles' rows in A's numbering, which the right-hand side follows
       void lubrication(const physics::LubricationBlocks& b, const Eigen::Matrix<double, 12, 1>& f, double h, bool floored) {
         a.add_pair(k, b.aa, b.ab, b.bb, h);
         rhs.segment<6>(6 * i) += f.head<6>();
@@ -129,12 +143,13 @@ void SuspensionModel::assemble(double strain, const double* x) {
     // MODEL.md §2), −1 after a new neighbour list; validation/bench/cg_start_residual.sh.
     int crossings = 0;
 #endif
-    for (std::size_t k = 0; k < pairs.size() && total.coincident >= pairs.size(); ++k) {
+    for (std::size_t k : resistance_.pairs_in_storage_order()) {
+      if (total.coincident < pairs.size()) break;
 #ifdef LUBDYN_TRACE_CG
       const bool was_inside = std::isfinite(resistance_.pair_gap(k));
 #endif
       resistance_.clear_pair(k);
-      BothParticles sink{resistance_, rhs_, total, k, pairs[k].i, pairs[k].j};
+      BothParticles sink{resistance_, rhs_, total, k, resistance_.position(pairs[k].i), resistance_.position(pairs[k].j)};
       total.see(k, visit_pair_terms(k, strain, x, sink));
 #ifdef LUBDYN_TRACE_CG
       crossings += was_inside != std::isfinite(resistance_.pair_gap(k));
@@ -147,10 +162,10 @@ void SuspensionModel::assemble(double strain, const double* x) {
     traced_pattern = resistance_.pattern_version();
 #endif
   } else {
-    // Particle by particle, split over the threads: each particle writes only its own block
-    // column of A and its own force, so nothing races, and it takes its pairs in ascending
-    // pair order, as the loop above does: the same sums, bit for bit, whatever the thread
-    // count (tests/test_restart.cpp, Threads). Each pair is evaluated by both its particles.
+    // Particle by particle, split over the threads in A's numbering: each particle writes
+    // only its own block column of A and its own force, so nothing races, and it takes its
+    // pairs in the order the loop above meets them: the same sums, bit for bit, whatever the
+    // thread count (tests/test_restart.cpp, Threads). Each pair is evaluated by both its particles.
     struct OneParticle {
       mobility::ResistanceMatrix& a;
       Vec6& force;
@@ -180,8 +195,10 @@ void SuspensionModel::assemble(double strain, const double* x) {
 #pragma omp parallel
     {
       PairScan scan;
+      const std::span<const int> order = resistance_.order();
 #pragma omp for schedule(static) nowait
-      for (int p = 0; p < particles_; ++p) {
+      for (int row = 0; row < particles_; ++row) {
+        const int p = order[static_cast<std::size_t>(row)];
         resistance_.reset_block_column_to_drag(p);
         Vec6 force = Vec6::Zero();
         for (std::size_t k : pairs_of_particle_.of(p)) {
@@ -190,7 +207,7 @@ void SuspensionModel::assemble(double strain, const double* x) {
           const double gap = visit_pair_terms(k, strain, x, sink);
           if (sink.alpha || !(gap > -2.0)) scan.see(k, gap);
         }
-        rhs_.segment<6>(6 * p) = force;
+        rhs_.segment<6>(6 * row) = force;
       }
 #pragma omp critical(lubdyn_assembly_scan)
       total.merge(scan);
@@ -221,15 +238,22 @@ void SuspensionModel::solve_mobility(double strain) {
   if (strain > solution_strain_ && solution_strain_ > earlier_strain_ &&
       strain - solution_strain_ <= 2.0 * (solution_strain_ - earlier_strain_))
     solution_ += ((strain - solution_strain_) / (solution_strain_ - earlier_strain_)) * (solution_ - earlier_solution_);
+  // The solvers work in A's numbering (resistance_matrix.hpp), the model in the particles'.
+  const std::span<const int> order = resistance_.order();
+  solve_solution_.resize(solution_.size());
+  for (std::size_t row = 0; row < order.size(); ++row)
+    solve_solution_.segment<6>(6 * static_cast<Eigen::Index>(row)) = solution_.segment<6>(6 * order[row]);
   try {
-    stats = solver_->solve(resistance_, rhs_, solution_);
+    stats = solver_->solve(resistance_, rhs_, solve_solution_);
   } catch (const mobility::SolveError& e) {
     if (!parameters_.solver.fallback_to_direct) throw;
     // solver.fallback = "cholmod": a solve CG could not finish is redone directly.
     if (!fallback_solver_) fallback_solver_ = mobility::make_mobility_solver({});
-    fallback_solver_->solve(resistance_, rhs_, solution_);
+    fallback_solver_->solve(resistance_, rhs_, solve_solution_);
     ++counters_.solver_fallbacks;
   }
+  for (std::size_t row = 0; row < order.size(); ++row)
+    solution_.segment<6>(6 * order[row]) = solve_solution_.segment<6>(6 * static_cast<Eigen::Index>(row));
   earlier_solution_.swap(scratch_solution_);
   earlier_strain_ = solution_strain_;
   solution_strain_ = strain;

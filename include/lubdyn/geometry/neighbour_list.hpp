@@ -36,8 +36,9 @@ std::vector<NeighbourPair> brute_force_pairs(const ShearBox& box, std::span<cons
 std::vector<NeighbourPair> cell_search_pairs(const ShearBox& box, std::span<const double> positions,
                                              double strain, double cutoff);
 
-/// Each particle's pairs as indices into a pair list, ascending (compressed rows): particle
-/// p's are pair[start[p] .. start[p + 1]) — the order in which a loop over the list meets them.
+/// Each particle's pairs as indices into a pair list (compressed rows): particle p's are
+/// pair[start[p] .. start[p + 1]), in the order in which a loop over the list meets them, or,
+/// given `visit` (a permutation of the pair indices), a loop over the pairs in that order.
 /// `end` keeps all of p's pairs, or only those p is the i (or the j) of.
 struct PairsByParticle {
   std::vector<int> start;
@@ -49,7 +50,8 @@ struct PairsByParticle {
   }
 };
 enum class PairEnd { both, i, j };
-PairsByParticle pairs_by_particle(int particles, std::span<const NeighbourPair> pairs, PairEnd end = PairEnd::both);
+PairsByParticle pairs_by_particle(int particles, std::span<const NeighbourPair> pairs, PairEnd end = PairEnd::both,
+                                  std::span<const std::size_t> visit = {});
 
 class NeighbourList {
  public:

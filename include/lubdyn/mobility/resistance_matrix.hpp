@@ -23,6 +23,17 @@
 // Both layouts give the same bits (multiply). matrix() copies the values into the compressed-sparse-
 // column form of both triangles (sorted row indices) that CHOLMOD (viewed as stype = −1,
 // which ignores the upper part), KLU and Eigen accept.
+//
+// Numbering. A's block rows and columns follow a numbering of the particles given with the
+// pattern (`order`: order[s] is the particle at block row s; the particles' own numbering when
+// empty), so that spatial neighbours can sit close together in A and in the solvers' vectors
+// (geometry/spatial_order.hpp). The assembly calls below take particles and pairs as the
+// model numbers them and put their blocks where the numbering says; everything that reads A
+// — pairs(), pair_gap, the blocks, matrix(), multiply — and every vector a solver is given,
+// is in A's numbering: pairs() lists pair k as (s, t) = its two block rows, s < t, the blocks
+// transposed where the numbering swaps the pair's ends. Within each layout the pairs are
+// stored sorted by (s, t) (the model's order, for the identity numbering and the neighbour
+// list's sorted pairs), which is what makes the product's sums the same in both layouts.
 #include <cstdint>
 #include <span>
 #include <vector>
@@ -40,18 +51,26 @@ enum class MatrixLayout { upper, full };
 
 class ResistanceMatrix {
  public:
-  /// Build the block pattern for `particles` spheres and the given pairs (i < j, each once).
+  /// Build the block pattern for `particles` spheres and the given pairs (i < j, each once),
+  /// A numbered by `order` (a permutation of 0 … particles − 1; empty: the identity).
   void set_pattern(int particles, std::span<const geometry::NeighbourPair> pairs,
-                   MatrixLayout layout = MatrixLayout::upper);
+                   MatrixLayout layout = MatrixLayout::upper, std::span<const int> order = {});
   MatrixLayout layout() const { return layout_; }
+  /// Block row of a particle, and the particle at each block row (A's numbering).
+  int position(int particle) const { return position_[static_cast<std::size_t>(particle)]; }
+  std::span<const int> order() const { return order_; }
+  /// The pair indices in storage order, sorted by their block rows (s, t): the order in
+  /// which an assembly pair by pair writes A's values in one pass.
+  std::span<const std::size_t> pairs_in_storage_order() const { return storage_order_; }
 
   /// Zero all values and put the Stokes drag on the diagonal: I for translation, (4/3) I for
   /// rotation (MODEL.md §2, eq. 2.4).
   void reset_to_drag();
 
-  /// Add the blocks of pair `pair_index` (index into the pairs given to set_pattern): aa →
-  /// (i,i), ab → (i,j) and its transpose → (j,i), bb → (j,j). `gap` is the surface gap h
-  /// the blocks were evaluated at; preconditioners use it to find the strongly coupled pairs.
+  /// Add the blocks of pair `pair_index` (index into the pairs given to set_pattern, whose
+  /// particles i < j): aa → (i,i), ab → (i,j) and its transpose → (j,i), bb → (j,j), each
+  /// at the particles' block rows. `gap` is the surface gap h the blocks were evaluated at;
+  /// preconditioners use it to find the strongly coupled pairs.
   void add_pair(std::size_t pair_index, const Mat6& aa, const Mat6& ab, const Mat6& bb, double gap);
 
   /// For an assembly that writes each block once, pair by pair in storage order: put the drag
@@ -60,23 +79,25 @@ class ResistanceMatrix {
   void clear_pair(std::size_t pair_index);
 
   /// For an assembly in which each thread writes only its own particles' block columns: zero
-  /// the stored blocks of block column p (all of them in the full layout; in the upper, the
-  /// diagonal and the blocks (i, p) of the pairs p is j of) and put the drag on its diagonal
-  /// block; add to the diagonal block (p, p); add `block` as pair k's block in column p —
-  /// (j, i) when p = i, (i, j) when p = j — where the layout stores it (the upper layout
-  /// keeps only (i, j), the transpose of the other); and set pair k's gap (+∞ outside h_c).
+  /// the stored blocks of particle p's block column (all of them in the full layout; in the
+  /// upper, the diagonal and the blocks above it) and put the drag on its diagonal block; add
+  /// to p's diagonal block; add `block`, the coupling of pair k's other particle (rows) to p
+  /// (columns), as the block in p's column where the layout stores it (the upper layout keeps
+  /// only the block above the diagonal, the transpose of the one below); and set pair k's gap
+  /// (+∞ outside h_c).
   void reset_block_column_to_drag(int particle);
   void add_diagonal(int particle, const Mat6& block);
   void add_pair_block_in_column(std::size_t pair_index, int particle, const Mat6& block);
   void set_pair_gap(std::size_t pair_index, double gap) { pair_gap_[pair_index] = gap; }
 
-  /// Pairs of the pattern, in the order given to set_pattern.
+  /// Pairs of the pattern, in the order given to set_pattern, as block rows (s < t) of A.
   std::span<const geometry::NeighbourPair> pairs() const { return pairs_; }
   /// Gap last given by add_pair or set_pair_gap (+∞ after reset_to_drag or clear_pair, and
   /// for a pair outside h_c).
   double pair_gap(std::size_t pair_index) const { return pair_gap_[pair_index]; }
-  /// Diagonal block (p, p) and the lower off-diagonal block (j, i) of pair k = (i, j).
-  Mat6 diagonal_block(int particle) const;
+  /// Diagonal block (s, s) of A and the lower off-diagonal block (t, s) of pair k = (s, t),
+  /// in A's numbering.
+  Mat6 diagonal_block(int row) const;
   Mat6 lower_pair_block(std::size_t pair_index) const;
 
   /// The values in compressed-sparse-column form, both triangles, copied from the blocks at
@@ -106,6 +127,8 @@ class ResistanceMatrix {
   double* block(int index) { return values_.data() + 36 * static_cast<std::size_t>(index); }
   const double* block(int index) const { return values_.data() + 36 * static_cast<std::size_t>(index); }
   void multiply_pairwise(const double* x, double* y) const;
+  void reset_diagonal_at(int row);
+  void add_diagonal_at(int row, const Mat6& block);
 
   MatrixLayout layout_ = MatrixLayout::upper;
   int particles_ = 0;
@@ -115,8 +138,11 @@ class ResistanceMatrix {
   std::vector<int> lower_block_;       // per pair: index of block (j, i); −1 in the upper layout
   std::vector<int> column_start_;      // full layout: block column p is blocks [start[p], start[p+1])
   std::vector<int> column_rows_;       //   and their row blocks, ascending
-  geometry::PairsByParticle alpha_pairs_, beta_pairs_;  // each particle's pairs (i = p; j = p)
-  std::vector<geometry::NeighbourPair> pairs_;
+  geometry::PairsByParticle alpha_pairs_, beta_pairs_;  // each block row's pairs (s = p; t = p), by the other row
+  std::vector<geometry::NeighbourPair> pairs_;  // in A's numbering, s < t
+  std::vector<char> swapped_;                    // per pair: the numbering put the model's j first
+  std::vector<std::size_t> storage_order_;       // pair indices sorted by (s, t)
+  std::vector<int> order_, position_;            // block row → particle, particle → block row
   std::vector<double> pair_gap_;
   std::int64_t pattern_version_ = 0;
   // matrix(): the pattern (built on first use) and, for each block in its column order, the

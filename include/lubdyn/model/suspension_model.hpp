@@ -92,6 +92,10 @@ class NumericalFault : public std::runtime_error {
 class SuspensionModel final : public integrators::DynamicsModel {
  public:
   SuspensionModel(geometry::ShearBox box, int particles, ModelParameters parameters);
+  /// From this many particles the assembly is shared over the threads (when there are
+  /// several) and A is numbered by slabs (on any thread count, so that the answer does not
+  /// depend on it); below it, A keeps the particles' numbering.
+  static constexpr int kSharedAssemblyFrom = 256;
 
   std::size_t state_size() const override { return 3 * static_cast<std::size_t>(particles_); }
   void velocities(double strain, const double* x, double* dxdt) override;
@@ -135,6 +139,7 @@ class SuspensionModel final : public integrators::DynamicsModel {
   void assemble(double strain, const double* x);
   void solve_mobility(double strain);
   const mobility::ResistanceMatrix& resistance() const { return resistance_; }
+  /// The right-hand side of A U = b, in A's numbering (ResistanceMatrix::order).
   const Eigen::VectorXd& right_hand_side() const { return rhs_; }
 
   /// Disturbance velocities (Ũ, Ω̃) per particle from the most recent solve (6N).
@@ -211,6 +216,7 @@ class SuspensionModel final : public integrators::DynamicsModel {
   // The solution before solution_ and the strains both were solved at (NaN: none), for the
   // extrapolated first guess of the iterative solve (solve_mobility).
   Eigen::VectorXd earlier_solution_, scratch_solution_;
+  Eigen::VectorXd solve_solution_;  // the first guess, then the solution, in A's numbering
   double solution_strain_ = std::numeric_limits<double>::quiet_NaN();
   double earlier_strain_ = std::numeric_limits<double>::quiet_NaN();
   std::unordered_map<std::uint64_t, Contact> contacts_;
