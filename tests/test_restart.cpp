@@ -247,10 +247,10 @@ TEST(Threads, NearContactCgOnTwoThreadsIsBitwiseIdenticalToOne) {
 // The same for the assembly, which is shared over the threads only from 256 particles
 // (suspension_model.cpp): below that, as in the test above, both runs assemble pair by pair
 // on one thread. Here ~267 particles (φ = 0.3, L = 15.5), so the two-thread run assembles
-// particle by particle, each particle adding its pairs in the order the pair loop meets them
-// (A's storage order; A numbered by slabs on both runs), and must give the one-thread pair
-// loop's frames bit for bit (it fails when the particle loop takes its pairs in descending
-// order: the sums then round differently).
+// by runs of A's rows, each row receiving its pairs' terms in the order the pair loop meets
+// them (A's storage order; A numbered by slabs on both runs), and must give the one-thread
+// pair loop's frames bit for bit (it fails when a thread adds the pairs from the other
+// thread's rows after its own instead of before: the sums then round differently; tried).
 TEST(Threads, SharedAssemblyOnTwoThreadsIsBitwiseIdenticalToOne) {
   const fs::path base = testing::scratch_directory("threads-assembly");
   for (int threads : {1, 2}) {

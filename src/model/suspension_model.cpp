@@ -1,5 +1,7 @@
 #include "lubdyn/model/suspension_model.hpp"
 
+#include <omp.h>
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -16,6 +18,64 @@ namespace lubdyn::model {
 namespace {
 
 Vec3 position_of(const double* x, int i) { return Vec3(x[3 * i], x[3 * i + 1], x[3 * i + 2]); }
+
+// What SuspensionModel::visit_pair_terms hands on, written into A and the right-hand side
+// (rows of A's numbering, resistance_matrix.hpp). Scan: SuspensionModel::PairScan.
+
+/// Both particles' terms of pair k, at their rows i, j.
+template <class Scan>
+struct BothParticles {
+  mobility::ResistanceMatrix& a;
+  Eigen::VectorXd& rhs;
+  Scan& scan;
+  std::size_t k;
+  int i, j;
+  void lubrication(const physics::LubricationBlocks& b, const Eigen::Matrix<double, 12, 1>& f, double h, bool floored) {
+    a.add_pair(k, b.aa, b.ab, b.bb, h);
+    rhs.segment<6>(6 * i) += f.head<6>();
+    rhs.segment<6>(6 * j) += f.tail<6>();
+    if (floored) ++scan.floored;
+  }
+  void normal_force(const Vec3& f) {
+    rhs.segment<3>(6 * i) += f;
+    rhs.segment<3>(6 * j) -= f;
+  }
+  void spring_force(const Vec3& f, const Vec3& torque) {
+    rhs.segment<3>(6 * i) += f;
+    rhs.segment<3>(6 * j) -= f;
+    rhs.segment<3>(6 * i + 3) += torque;
+    rhs.segment<3>(6 * j + 3) += torque;
+  }
+};
+
+/// One particle p's side of pair k: its diagonal block, the pair's block in its column, its
+/// force. `records` sets the pair's gap and counts a floored gap (one side of each pair).
+template <class Scan>
+struct OneParticle {
+  mobility::ResistanceMatrix& a;
+  Eigen::Map<Vec6> force;
+  Scan& scan;
+  std::size_t k;
+  int p;
+  bool alpha;  // p is the pair's α (the model's i)
+  bool records;
+  void lubrication(const physics::LubricationBlocks& b, const Eigen::Matrix<double, 12, 1>& f, double h, bool floored) {
+    a.add_diagonal(p, alpha ? b.aa : b.bb);
+    a.add_pair_block_in_column(k, p, alpha ? b.ba : b.ab);
+    if (alpha) force += f.head<6>(); else force += f.tail<6>();
+    if (records) {
+      a.set_pair_gap(k, h);
+      if (floored) ++scan.floored;
+    }
+  }
+  void normal_force(const Vec3& f) {
+    if (alpha) force.head<3>() += f; else force.head<3>() -= f;
+  }
+  void spring_force(const Vec3& f, const Vec3& torque) {
+    if (alpha) force.head<3>() += f; else force.head<3>() -= f;
+    force.tail<3>() += torque;
+  }
+};
 
 }  // namespace
 
@@ -64,10 +124,6 @@ void SuspensionModel::set_resistance_pattern() {
                                  neighbours_.list_cutoff());
   resistance_.set_pattern(particles_, pairs, shared ? mobility::MatrixLayout::full : mobility::MatrixLayout::upper,
                           order);
-  // Each particle's pairs in the order the pair-by-pair assembly meets them (A's storage
-  // order), so that both assemblies add a particle's terms in the same order.
-  pairs_of_particle_ = geometry::pairs_by_particle(particles_, pairs, geometry::PairEnd::both,
-                                                   resistance_.pairs_in_storage_order());
 }
 
 template <class Sink>
@@ -111,29 +167,6 @@ void SuspensionModel::assemble(double strain, const double* x) {
   PairScan total;
   if (resistance_.layout() == mobility::MatrixLayout::upper) {
     // Pair by pair: each pair evaluated once, its terms added to both particles (MODEL.md §2–4).
-    struct BothParticles {
-      mobility::ResistanceMatrix& a;
-      Eigen::VectorXd& rhs;
-      PairScan& scan;
-      std::size_t k;
-      int i, j;  // the particles' rows in A's numbering, which the right-hand side follows
-      void lubrication(const physics::LubricationBlocks& b, const Eigen::Matrix<double, 12, 1>& f, double h, bool floored) {
-        a.add_pair(k, b.aa, b.ab, b.bb, h);
-        rhs.segment<6>(6 * i) += f.head<6>();
-        rhs.segment<6>(6 * j) += f.tail<6>();
-        if (floored) ++scan.floored;
-      }
-      void normal_force(const Vec3& f) {
-        rhs.segment<3>(6 * i) += f;
-        rhs.segment<3>(6 * j) -= f;
-      }
-      void spring_force(const Vec3& f, const Vec3& torque) {
-        rhs.segment<3>(6 * i) += f;
-        rhs.segment<3>(6 * j) -= f;
-        rhs.segment<3>(6 * i + 3) += torque;
-        rhs.segment<3>(6 * j + 3) += torque;
-      }
-    };
     // Each pair block is cleared just before its pair adds to it, so that A's values are
     // written in one pass in storage order, not zeroed in a pass of their own first.
     for (int p = 0; p < particles_; ++p) resistance_.reset_diagonal_to_drag(p);
@@ -149,7 +182,8 @@ void SuspensionModel::assemble(double strain, const double* x) {
       const bool was_inside = std::isfinite(resistance_.pair_gap(k));
 #endif
       resistance_.clear_pair(k);
-      BothParticles sink{resistance_, rhs_, total, k, resistance_.position(pairs[k].i), resistance_.position(pairs[k].j)};
+      BothParticles<PairScan> sink{resistance_, rhs_, total, k, resistance_.position(pairs[k].i),
+                                   resistance_.position(pairs[k].j)};
       total.see(k, visit_pair_terms(k, strain, x, sink));
 #ifdef LUBDYN_TRACE_CG
       crossings += was_inside != std::isfinite(resistance_.pair_gap(k));
@@ -162,56 +196,7 @@ void SuspensionModel::assemble(double strain, const double* x) {
     traced_pattern = resistance_.pattern_version();
 #endif
   } else {
-    // Particle by particle, split over the threads in A's numbering: each particle writes
-    // only its own block column of A and its own force, so nothing races, and it takes its
-    // pairs in the order the loop above meets them: the same sums, bit for bit, whatever the
-    // thread count (tests/test_restart.cpp, Threads). Each pair is evaluated by both its particles.
-    struct OneParticle {
-      mobility::ResistanceMatrix& a;
-      Vec6& force;
-      PairScan& scan;
-      std::size_t k;
-      int p;
-      bool alpha;  // p is the pair's α; the pair's gap and the counters go with α
-      void lubrication(const physics::LubricationBlocks& b, const Eigen::Matrix<double, 12, 1>& f, double h, bool floored) {
-        a.add_diagonal(p, alpha ? b.aa : b.bb);
-        a.add_pair_block_in_column(k, p, alpha ? b.ba : b.ab);
-        if (alpha) {
-          force += f.head<6>();
-          a.set_pair_gap(k, h);
-          if (floored) ++scan.floored;
-        } else {
-          force += f.tail<6>();
-        }
-      }
-      void normal_force(const Vec3& f) {
-        if (alpha) force.head<3>() += f; else force.head<3>() -= f;
-      }
-      void spring_force(const Vec3& f, const Vec3& torque) {
-        if (alpha) force.head<3>() += f; else force.head<3>() -= f;
-        force.tail<3>() += torque;
-      }
-    };
-#pragma omp parallel
-    {
-      PairScan scan;
-      const std::span<const int> order = resistance_.order();
-#pragma omp for schedule(static) nowait
-      for (int row = 0; row < particles_; ++row) {
-        const int p = order[static_cast<std::size_t>(row)];
-        resistance_.reset_block_column_to_drag(p);
-        Vec6 force = Vec6::Zero();
-        for (std::size_t k : pairs_of_particle_.of(p)) {
-          OneParticle sink{resistance_, force, scan, k, p, pairs[k].i == p};
-          if (sink.alpha) resistance_.set_pair_gap(k, std::numeric_limits<double>::infinity());
-          const double gap = visit_pair_terms(k, strain, x, sink);
-          if (sink.alpha || !(gap > -2.0)) scan.see(k, gap);
-        }
-        rhs_.segment<6>(6 * row) = force;
-      }
-#pragma omp critical(lubdyn_assembly_scan)
-      total.merge(scan);
-    }
+    assemble_by_slabs(strain, x, total);
   }
   if (total.coincident < pairs.size()) {
     // The pair loop stopped there, leaving the later pairs' blocks of the previous assembly:
@@ -225,6 +210,59 @@ void SuspensionModel::assemble(double strain, const double* x) {
   counters_.gap_floor_uses += total.floored;
   min_gap_ = total.smallest_gap;
   if (total.smallest_pair < pairs.size()) min_gap_pair_ = {pairs[total.smallest_pair].i, pairs[total.smallest_pair].j};
+}
+
+void SuspensionModel::assemble_by_slabs(double strain, const double* x, PairScan& total) {
+  // Each thread one run of A's rows, [first, last): with A numbered by slabs, one slab of the
+  // box. It resets its rows' block columns and forces, then adds, for each of its rows in
+  // ascending order, the pairs (row, t) that start there: both particles' terms when t is
+  // its own too (most pairs, evaluated once), the row's side alone when t is another
+  // thread's. The pairs (s, row) from rows s before `first` it evaluates again, for the row's
+  // side, before all that, since they come first in the row's sums. So every diagonal block,
+  // block column and force of a row receives its terms in A's storage order, as in the pair
+  // loop on one thread — the same sums, bit for bit, whatever the thread count
+  // (tests/test_restart.cpp, Threads) — and each thread writes only its own rows' values.
+  const auto& pairs = neighbours_.pairs();
+  const auto a_pairs = resistance_.pairs();
+  const std::span<const int> order = resistance_.order();
+#pragma omp parallel
+  {
+    PairScan scan;
+    const int threads = omp_get_num_threads(), thread = omp_get_thread_num();
+    const int first = static_cast<int>(static_cast<long>(particles_) * thread / threads);
+    const int last = static_cast<int>(static_cast<long>(particles_) * (thread + 1) / threads);
+    const auto force_of = [this](int row) { return Eigen::Map<Vec6>(rhs_.data() + 6 * static_cast<Eigen::Index>(row)); };
+    for (int row = first; row < last; ++row) {
+      resistance_.reset_block_column_to_drag(order[static_cast<std::size_t>(row)]);
+      force_of(row).setZero();
+    }
+    for (int row = first; row < last; ++row) {
+      const int p = order[static_cast<std::size_t>(row)];
+      for (std::size_t k : resistance_.pairs_with_second_row(row)) {
+        if (a_pairs[k].i >= first) break;  // ascending first rows: the rest start in this run
+        OneParticle<PairScan> sink{resistance_, force_of(row), scan, k, p, pairs[k].i == p, false};
+        visit_pair_terms(k, strain, x, sink);  // a coincident pair is seen by its first row's thread
+      }
+    }
+    for (int row = first; row < last; ++row) {
+      const int p = order[static_cast<std::size_t>(row)];
+      for (std::size_t k : resistance_.pairs_with_first_row(row)) {
+        resistance_.set_pair_gap(k, std::numeric_limits<double>::infinity());
+        double gap;
+        if (a_pairs[k].j < last) {
+          BothParticles<PairScan> sink{resistance_, rhs_, scan, k, resistance_.position(pairs[k].i),
+                                       resistance_.position(pairs[k].j)};
+          gap = visit_pair_terms(k, strain, x, sink);
+        } else {
+          OneParticle<PairScan> sink{resistance_, force_of(row), scan, k, p, pairs[k].i == p, true};
+          gap = visit_pair_terms(k, strain, x, sink);
+        }
+        scan.see(k, gap);
+      }
+    }
+#pragma omp critical(lubdyn_assembly_scan)
+    total.merge(scan);
+  }
 }
 
 void SuspensionModel::solve_mobility(double strain) {

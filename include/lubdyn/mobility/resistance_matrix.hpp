@@ -62,6 +62,10 @@ class ResistanceMatrix {
   /// The pair indices in storage order, sorted by their block rows (s, t): the order in
   /// which an assembly pair by pair writes A's values in one pass.
   std::span<const std::size_t> pairs_in_storage_order() const { return storage_order_; }
+  /// The pairs (row, t) whose first row is `row`, ascending t; those (s, row) whose second
+  /// row it is, ascending s (A's numbering, pairs()).
+  std::span<const std::size_t> pairs_with_first_row(int row) const { return alpha_pairs_.of(row); }
+  std::span<const std::size_t> pairs_with_second_row(int row) const { return beta_pairs_.of(row); }
 
   /// Zero all values and put the Stokes drag on the diagonal: I for translation, (4/3) I for
   /// rotation (MODEL.md §2, eq. 2.4).

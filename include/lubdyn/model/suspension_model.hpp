@@ -168,7 +168,7 @@ class SuspensionModel final : public integrators::DynamicsModel {
   /// Gap, normal, |F_n| and ΔU_t of contact c at (strain, x) from the latest solve.
   void update_kinematics(Contact& c, double strain, const double* x) const;
   void ensure_neighbour_list(double strain, const double* x);
-  /// The matrix pattern, and each particle's pairs for the assembly, from the neighbour list.
+  /// The matrix pattern and A's numbering, from the neighbour list.
   void set_resistance_pattern();
   /// What one thread's share of the assembly found: the smallest gap (first pair in list
   /// order on ties), the first coincident pair, and the lubrication gaps floored.
@@ -196,6 +196,8 @@ class SuspensionModel final : public integrators::DynamicsModel {
   /// the gap (≤ −2: coincident, and nothing was handed on).
   template <class Sink>
   double visit_pair_terms(std::size_t k, double strain, const double* x, Sink& sink) const;
+  /// The full layout's assembly, shared over the threads by runs of A's rows (assemble()).
+  void assemble_by_slabs(double strain, const double* x, PairScan& total);
   void evaluate(double strain, const double* x, double* dxdt);
   /// Add every listed pair with h ≤ 2ε that is not yet a contact, with ξ = 0. Returns how many.
   int register_new_contacts(double strain, const double* x);
@@ -209,7 +211,6 @@ class SuspensionModel final : public integrators::DynamicsModel {
   physics::GapGuard gap_guard_;
   geometry::NeighbourList neighbours_;
   mobility::ResistanceMatrix resistance_;
-  geometry::PairsByParticle pairs_of_particle_;  // for the particle-by-particle assembly
   std::unique_ptr<mobility::MobilitySolver> solver_;
   Eigen::VectorXd rhs_;
   Eigen::VectorXd solution_;
