@@ -185,6 +185,16 @@ class NearContactCgSolver final : public MobilitySolver {
       else
         a.multiply(v, av);
     };
+    // z = P⁻¹ r: with the additive subdomains, the solves here and each chunk's sums of
+    // copies inside the dot product r·z that follows (one barrier fewer); otherwise whole.
+    static_assert(TeamSum::chunk_length % 6 == 0, "chunks hold whole row blocks");
+    const bool fused_sums = preconditioner_.sums_copies();
+    const auto precondition = [this, fused_sums]() {
+      return fused_sums ? preconditioner_.solve_subdomains_in_team(residual_) : preconditioner_.apply_in_team(residual_, z_);
+    };
+    const auto sum_copies = [this, fused_sums, zv](Eigen::Index first, Eigen::Index last) {
+      if (fused_sums) preconditioner_.sum_copies(static_cast<int>(first / 6), static_cast<int>(last / 6), zv);
+    };
     const auto loop = [&]() {
       int parity = 0;
       const double b_norm = std::sqrt(sums_(parity, [bv](Eigen::Index f, Eigen::Index l) { return chunk_dot(bv, bv, f, l); }));
@@ -206,14 +216,23 @@ class NearContactCgSolver final : public MobilitySolver {
       }
 #endif
       if (b_norm > 0.0 && r_norm > threshold) {
-        failed = !preconditioner_.apply_in_team(residual_, z_);
+        failed = !precondition();
         double rz = sums_(parity, [=](Eigen::Index f, Eigen::Index l) {
+          sum_copies(f, l);
           for (Eigen::Index i = f; i < l; ++i) dv[i] = zv[i];
           return chunk_dot(rv, zv, f, l);
         });
         while (!failed && iteration < max_iterations_) {
-          product(direction_, product_);
-          const double dq = sums_(parity, [=](Eigen::Index f, Eigen::Index l) { return chunk_dot(dv, qv, f, l); });
+          double dq;
+          if (in_parallel) {  // each chunk's rows of A d, then their part of d·q: no barrier between
+            dq = sums_(parity, [=, &a](Eigen::Index f, Eigen::Index l) {
+              a.multiply_rows(dv, qv, static_cast<int>(f / 6), static_cast<int>(l / 6));
+              return chunk_dot(dv, qv, f, l);
+            });
+          } else {
+            product(direction_, product_);
+            dq = sums_(parity, [=](Eigen::Index f, Eigen::Index l) { return chunk_dot(dv, qv, f, l); });
+          }
           const double alpha = rz / dq;
 #ifdef LUBDYN_TRACE_CG
 #pragma omp single nowait
@@ -228,8 +247,11 @@ class NearContactCgSolver final : public MobilitySolver {
           }));
           ++iteration;
           if (r_norm <= threshold) break;
-          failed = !preconditioner_.apply_in_team(residual_, z_);
-          const double rz_next = sums_(parity, [=](Eigen::Index f, Eigen::Index l) { return chunk_dot(rv, zv, f, l); });
+          failed = !precondition();
+          const double rz_next = sums_(parity, [=](Eigen::Index f, Eigen::Index l) {
+            sum_copies(f, l);
+            return chunk_dot(rv, zv, f, l);
+          });
           const double beta = rz_next / rz;
 #ifdef LUBDYN_TRACE_CG
 #pragma omp single nowait

@@ -422,7 +422,14 @@ bool NearContactPreconditioner::apply_in_team(const Eigen::VectorXd& r, Eigen::V
   }
   if (schwarz_ == SchwarzSweep::multiplicative) return apply_multiplicative_in_team(r, z);
   // Additive Schwarz: z = Σ_s R_sᵀ P_s⁻¹ R_s r, the subdomains shared out over the threads.
+  const bool solved = solve_subdomains_in_team(r);
   const int particles = static_cast<int>(copies_start_.size()) - 1;
+#pragma omp for schedule(static)
+  for (int p = 0; p < particles; ++p) sum_copies(p, p + 1, z.data());
+  return solved;
+}
+
+bool NearContactPreconditioner::solve_subdomains_in_team(const Eigen::VectorXd& r) {
   // Each thread one contiguous run of by_position_ (a static schedule): with A numbered by
   // slabs, the subdomains of its own slab, whose r it reads and whose copies it sums in the
   // loop after, mostly in its own cache. Against the dynamic schedule, largest first, on two
@@ -444,15 +451,17 @@ bool NearContactPreconditioner::apply_in_team(const Eigen::VectorXd& r, Eigen::V
       failed_subdomain_ = std::max(failed_subdomain_, s);
     }
   }
-  // Each particle sums its copies in ascending copy order: the same sum whatever the threads.
-#pragma omp for schedule(static)
-  for (int p = 0; p < particles; ++p) {
+  return failed_subdomain_ < 0;
+}
+
+void NearContactPreconditioner::sum_copies(int first_row, int last_row, double* z) const {
+  // Each row sums its copies in ascending copy order: the same sum whatever the threads.
+  for (int p = first_row; p < last_row; ++p) {
     Vec6 sum = Vec6::Zero();
     for (int k = copies_start_[static_cast<std::size_t>(p)]; k < copies_start_[static_cast<std::size_t>(p) + 1]; ++k)
       sum += copy_solution_.segment<6>(6 * copies_of_particle_[static_cast<std::size_t>(k)]);
-    z.segment<6>(6 * p) = sum;
+    Eigen::Map<Vec6>(z + 6 * p) = sum;
   }
-  return failed_subdomain_ < 0;
 }
 
 bool NearContactPreconditioner::apply_multiplicative_in_team(const Eigen::VectorXd& r, Eigen::VectorXd& z) {

@@ -76,6 +76,13 @@ class NearContactPreconditioner {
   /// multiplicative sweep is one `omp for` over each colour's subdomains per pass. Throws nothing; false,
   /// in every thread, when a triangular solve failed since the last clear_failure().
   bool apply_in_team(const Eigen::VectorXd& r, Eigen::VectorXd& z);
+  /// The additive sum in two parts, for a caller that fuses the second into a loop of its own
+  /// (cg_solver.cpp: into the dot product r·z, one barrier fewer): solve the subdomains (an
+  /// `omp for` with its barrier; false as apply_in_team), then z's rows [first, last) as the
+  /// sums of their copies, by any thread, once the solves are done. Only when sums_copies().
+  bool solve_subdomains_in_team(const Eigen::VectorXd& r);
+  void sum_copies(int first_row, int last_row, double* z) const;
+  bool sums_copies() const { return schwarz_ == SchwarzSweep::additive && !identity_copies_ && !subdomains_.empty(); }
   void clear_failure() { failed_subdomain_ = -1; }
   /// Throw the SolveError for a failed apply_in_team (with CHOLMOD's status); nothing otherwise.
   void throw_if_failed() const;

@@ -202,32 +202,33 @@ void ResistanceMatrix::multiply_pairwise(const double* x, double* y) const {
 }
 
 void ResistanceMatrix::multiply_in_team(const Eigen::VectorXd& x, Eigen::VectorXd& y) const {
-  const double* xv = x.data();
-  double* yv = y.data();
-  if (layout_ == MatrixLayout::full) {
-    // Each thread its own block columns, each read in one stream: A_Ipᵀ x_I in row order.
+  if (layout_ == MatrixLayout::upper && omp_get_num_threads() == 1) {
+    multiply_pairwise(x.data(), y.data());
+    return;
+  }
 #pragma omp for schedule(static)
-    for (int p = 0; p < particles_; ++p) {
+  for (int p = 0; p < particles_; ++p) multiply_rows(x.data(), y.data(), p, p + 1);
+}
+
+void ResistanceMatrix::multiply_rows(const double* x, double* y, int first_row, int last_row) const {
+  if (layout_ == MatrixLayout::full) {
+    // Each row block from its block column, read in one stream: A_Ipᵀ x_I in row order.
+    for (int p = first_row; p < last_row; ++p) {
       const int first = column_start_[static_cast<std::size_t>(p)], last = column_start_[static_cast<std::size_t>(p) + 1];
       Vec6 sum = Vec6::Zero();
-      for (int b = first; b < last; ++b) sum += block_transposed_times(block(b), xv + 6 * column_rows_[static_cast<std::size_t>(b)]);
-      Eigen::Map<Vec6>(yv + 6 * p) = sum;
+      for (int b = first; b < last; ++b) sum += block_transposed_times(block(b), x + 6 * column_rows_[static_cast<std::size_t>(b)]);
+      Eigen::Map<Vec6>(y + 6 * p) = sum;
     }
     return;
   }
-  if (omp_get_num_threads() == 1) {
-    multiply_pairwise(xv, yv);
-    return;
-  }
-  // Upper layout on several threads: each thread its own rows, the same terms in the same
-  // order as above, each pair block read by both its particles.
-#pragma omp for schedule(static)
-  for (int p = 0; p < particles_; ++p) {
+  // Upper layout: the same terms in the same order as multiply_pairwise, each pair block
+  // read by both its particles.
+  for (int p = first_row; p < last_row; ++p) {
     Vec6 sum = Vec6::Zero();
-    for (std::size_t k : beta_pairs_.of(p)) sum += block_transposed_times(block(upper_block_[k]), xv + 6 * pairs_[k].i);
-    sum += block_transposed_times(block(diagonal_block_[static_cast<std::size_t>(p)]), xv + 6 * p);
-    for (std::size_t k : alpha_pairs_.of(p)) sum += block_times(block(upper_block_[k]), xv + 6 * pairs_[k].j);
-    Eigen::Map<Vec6>(yv + 6 * p) = sum;
+    for (std::size_t k : beta_pairs_.of(p)) sum += block_transposed_times(block(upper_block_[k]), x + 6 * pairs_[k].i);
+    sum += block_transposed_times(block(diagonal_block_[static_cast<std::size_t>(p)]), x + 6 * p);
+    for (std::size_t k : alpha_pairs_.of(p)) sum += block_times(block(upper_block_[k]), x + 6 * pairs_[k].j);
+    Eigen::Map<Vec6>(y + 6 * p) = sum;
   }
 }
 

@@ -122,6 +122,9 @@ class ResistanceMatrix {
   /// The same, called by every thread of an enclosing parallel region (an `omp for` with its
   /// closing barrier; outside a parallel region it runs on the calling thread alone).
   void multiply_in_team(const Eigen::VectorXd& x, Eigen::VectorXd& y) const;
+  /// Row blocks [first_row, last_row) of y = A x alone, by any thread, with the bits of
+  /// multiply (for a caller that fuses them into a loop of its own: cg_solver.cpp).
+  void multiply_rows(const double* x, double* y, int first_row, int last_row) const;
   int particles() const { return particles_; }
   /// Incremented whenever the pattern changes; solvers redo their symbolic analysis then.
   std::int64_t pattern_version() const { return pattern_version_; }
