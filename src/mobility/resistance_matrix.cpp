@@ -98,7 +98,7 @@ void ResistanceMatrix::set_pattern(int particles, std::span<const geometry::Neig
     values_.assign(36 * (static_cast<std::size_t>(particles) + pairs_.size()), 0.0);
   } else {
     // Block column p: the pairs p is j of (rows i < p), its diagonal, the pairs p is i of
-    // (rows j > p); ascending rows when the pairs are sorted by (i, j).
+    // (rows j > p): ascending rows, since the lists follow the storage order.
     column_start_.assign(static_cast<std::size_t>(particles) + 1, 0);
     for (int p = 0; p < particles; ++p) {
       const auto put = [&](int row) { column_rows_.push_back(row); return static_cast<int>(column_rows_.size()) - 1; };

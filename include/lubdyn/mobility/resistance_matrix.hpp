@@ -114,11 +114,11 @@ class ResistanceMatrix {
   /// block p is the sum, from zero, of one term per block of block column p in ascending row
   /// order (A_Ipᵀ x_I: the pairs p is j of, the diagonal, the pairs p is i of), added in that
   /// order in every layout and on any thread count: on one thread in the upper layout pair by
-  /// pair (each block read once and its two terms added to both particles), otherwise
-  /// particle by particle. Each term is computed so that it has the same bits whether read
-  /// from a block or from its transpose (resistance_matrix.cpp), so with the pairs sorted by
-  /// (i, j), as the neighbour list gives them, the product has the same bits in both layouts
-  /// and on any thread count (Threads.* in test_restart.cpp); otherwise they agree to rounding.
+  /// pair (each block read once and its two terms added to both rows), otherwise row by row.
+  /// Each term is computed so that it has the same bits whether read from a block or from its
+  /// transpose (resistance_matrix.cpp), and the pairs are stored sorted by (s, t), so the
+  /// product has the same bits in both layouts and on any thread count (Threads.* in
+  /// test_restart.cpp).
   void multiply(const Eigen::VectorXd& x, Eigen::VectorXd& y) const;
   /// The same, called by every thread of an enclosing parallel region (an `omp for` with its
   /// closing barrier; outside a parallel region it runs on the calling thread alone).
