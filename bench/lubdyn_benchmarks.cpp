@@ -141,10 +141,8 @@ void BM_MobilitySolve(benchmark::State& state) {
   for (std::size_t k = 0; k < x.size(); ++k) x[k] += kStep * v[k];
   m.assemble(kStrain + kStep, x.data());
   // The first guess in A's numbering, as the solvers take it (resistance_matrix.hpp).
-  const auto order = m.resistance().order();
-  Eigen::VectorXd previous(disturbance.size());
-  for (std::size_t s = 0; s < order.size(); ++s)
-    previous.segment<6>(6 * static_cast<Eigen::Index>(s)) = disturbance.segment<6>(6 * order[s]);
+  Eigen::VectorXd previous;
+  m.resistance().to_rows(disturbance, previous);
   auto solver = mobility::make_mobility_solver(options);
   Eigen::VectorXd solution = previous;
   solver->solve(m.resistance(), m.right_hand_side(), solution);  // analysis outside the loop

@@ -1,8 +1,9 @@
 // What two threads of one process can gain on this machine, apart from lubdyn: the cost of an
 // OpenMP barrier, the round trip of one cache line between two threads, and whether two
 // threads each doing private work slow each other down. lubdyn's near-contact CG with additive
-// subdomains meets 7 barriers per iteration and moves the vectors each iteration writes between
-// the cores (PERFORMANCE.md, "Two threads: what the machine allows"), so these are the overheads
+// subdomains meets 5 barriers per iteration and moves the vectors near its threads' slab faces
+// between the cores (PERFORMANCE.md, "Two threads: what the machine allows", "A numbered by
+// slabs"), so these are the overheads
 // to set against what a second thread saves at a given N on a given machine.
 //   build/bench/lubdyn_thread_probe
 #include <benchmark/benchmark.h>

@@ -115,6 +115,17 @@ void ResistanceMatrix::set_pattern(int particles, std::span<const geometry::Neig
   ++pattern_version_;
 }
 
+void ResistanceMatrix::to_rows(const Eigen::VectorXd& by_particle, Eigen::VectorXd& by_row) const {
+  by_row.resize(by_particle.size());
+  for (std::size_t s = 0; s < order_.size(); ++s)
+    by_row.segment<6>(6 * static_cast<Eigen::Index>(s)) = by_particle.segment<6>(6 * order_[s]);
+}
+
+void ResistanceMatrix::to_particles(const Eigen::VectorXd& by_row, Eigen::VectorXd& by_particle) const {
+  for (std::size_t s = 0; s < order_.size(); ++s)
+    by_particle.segment<6>(6 * order_[s]) = by_row.segment<6>(6 * static_cast<Eigen::Index>(s));
+}
+
 void ResistanceMatrix::build_csc_pattern() const {
   // Block rows of each block column, sorted, with the stored block each copies.
   struct Entry {

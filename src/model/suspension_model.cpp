@@ -277,10 +277,7 @@ void SuspensionModel::solve_mobility(double strain) {
       strain - solution_strain_ <= 2.0 * (solution_strain_ - earlier_strain_))
     solution_ += ((strain - solution_strain_) / (solution_strain_ - earlier_strain_)) * (solution_ - earlier_solution_);
   // The solvers work in A's numbering (resistance_matrix.hpp), the model in the particles'.
-  const std::span<const int> order = resistance_.order();
-  solve_solution_.resize(solution_.size());
-  for (std::size_t row = 0; row < order.size(); ++row)
-    solve_solution_.segment<6>(6 * static_cast<Eigen::Index>(row)) = solution_.segment<6>(6 * order[row]);
+  resistance_.to_rows(solution_, solve_solution_);
   try {
     stats = solver_->solve(resistance_, rhs_, solve_solution_);
   } catch (const mobility::SolveError& e) {
@@ -290,8 +287,7 @@ void SuspensionModel::solve_mobility(double strain) {
     fallback_solver_->solve(resistance_, rhs_, solve_solution_);
     ++counters_.solver_fallbacks;
   }
-  for (std::size_t row = 0; row < order.size(); ++row)
-    solution_.segment<6>(6 * order[row]) = solve_solution_.segment<6>(6 * static_cast<Eigen::Index>(row));
+  resistance_.to_particles(solve_solution_, solution_);
   earlier_solution_.swap(scratch_solution_);
   earlier_strain_ = solution_strain_;
   solution_strain_ = strain;

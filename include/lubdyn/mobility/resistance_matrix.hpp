@@ -60,6 +60,10 @@ class ResistanceMatrix {
   /// Block row of a particle, and the particle at each block row (A's numbering).
   int position(int particle) const { return position_[static_cast<std::size_t>(particle)]; }
   std::span<const int> order() const { return order_; }
+  /// A vector of 6 entries per particle copied from the particles' numbering into A's
+  /// (by_row sized by the call), and back (by_particle sized by the caller).
+  void to_rows(const Eigen::VectorXd& by_particle, Eigen::VectorXd& by_row) const;
+  void to_particles(const Eigen::VectorXd& by_row, Eigen::VectorXd& by_particle) const;
   /// The pair indices in storage order, sorted by their block rows (s, t): the order in
   /// which an assembly pair by pair writes A's values in one pass.
   std::span<const std::size_t> pairs_in_storage_order() const { return storage_order_; }
