@@ -196,6 +196,28 @@ TEST_F(Restart, NearContactCgSigkillThenResumeIsBitwiseIdentical) {
   EXPECT_EQ(j2.at("segments").get<int>(), 2);
 }
 
+// Killed while a checkpoint replaces the previous one (the new file written, not yet renamed
+// into place; the LUBDYN_FAULT_INJECTION hook in io/checkpoint.cpp): the old checkpoint must
+// still be there to resume from, and the resumed run must be the uninterrupted one. Fails when
+// the old file is moved to .prev before the new one is renamed into place (then only .prev and
+// .tmp are left: "no checkpoint to resume from"), a window that the SIGKILL tests above hit
+// now and then.
+TEST_F(Restart, KilledWhileReplacingTheCheckpointResumesFromTheOldOne) {
+  const fs::path out = base_ / "kr-killed";
+  testing::write_text(base_ / "kr.json", config_for(out, {{"kind", "ab4"}, {"dt", 2e-4}}).dump());
+  setenv("LUBDYN_FAULT_INJECTION", "kill-replacing-checkpoint", 1);
+  const auto killed = testing::run_lubdyn("run --quiet " + (base_ / "kr.json").string(), base_);
+  unsetenv("LUBDYN_FAULT_INJECTION");
+  ASSERT_NE(killed.status, 0);
+  ASSERT_TRUE(fs::exists(out / "checkpoint.h5.tmp"));  // died where the hook is, before the rename
+  const auto r = testing::run_lubdyn("run --quiet --resume " + (base_ / "kr.json").string(), base_);
+  ASSERT_EQ(r.status, 0) << r.err;
+  expect_same_datasets(base_ / "uninterrupted", out,
+                       {"/particles/all/position/value", "/particles/all/velocity/value",
+                        "/contacts/spring", "/particles/all/position/time"});
+  EXPECT_EQ(read_summary(out).at("segments").get<int>(), 2);
+}
+
 /// Write `config` to `path` and run it on `threads` threads. The child runs without this
 /// suite's OMP_THREAD_LIMIT=1, so that --threads 2 does start two threads.
 void run_on_threads(const nlohmann::json& config, const fs::path& path, int threads) {

@@ -1,7 +1,10 @@
 #include "lubdyn/io/checkpoint.hpp"
 
+#include <csignal>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
+#include <string>
 
 #include "hdf5_util.hpp"
 
@@ -70,9 +73,27 @@ void write_checkpoint(const std::string& path, const Checkpoint& checkpoint) {
     std::remove(temporary.c_str());
     throw CheckpointError(std::string("writing checkpoint failed (disk full?): ") + e.what());
   }
+  // The new file replaces the old by one atomic rename, and the old one is kept as .prev by a
+  // second name (a hard link, or a copy where links are refused), never moved away first: a
+  // run killed anywhere in here leaves a whole checkpoint at `path`, the old one or the new.
+  // (Moving the old file to .prev first left only .prev and .tmp to a run killed between
+  // the two renames, and --resume then found no checkpoint.)
   std::error_code ec;
-  if (fs::exists(path, ec)) fs::rename(path, path + ".prev", ec);
-  if (ec) throw CheckpointError(path + ": cannot keep the previous checkpoint: " + ec.message());
+  if (fs::exists(path, ec)) {
+    const std::string previous = path + ".prev", staged = previous + ".tmp";
+    fs::remove(staged, ec);
+    fs::create_hard_link(path, staged, ec);
+    if (ec) {
+      ec.clear();
+      fs::copy_file(path, staged, fs::copy_options::overwrite_existing, ec);
+    }
+    if (!ec) fs::rename(staged, previous, ec);
+    if (ec) throw CheckpointError(path + ": cannot keep the previous checkpoint: " + ec.message());
+    // Test hook (tests/test_restart.cpp): die here, with the new checkpoint written but not
+    // yet in place.
+    if (const char* fault = std::getenv("LUBDYN_FAULT_INJECTION"); fault && std::string(fault) == "kill-replacing-checkpoint")
+      std::raise(SIGKILL);
+  }
   fs::rename(temporary, path, ec);
   if (ec) throw CheckpointError(path + ": cannot move the new checkpoint into place: " + ec.message());
 }
