@@ -53,4 +53,4 @@ add_executable(lubdyn cli/main.cpp cli/run_command.cpp cli/pair_command.cpp cli/
   cli/thread_environment.cpp)
 target_compile_definitions(lubdyn PRIVATE LUBDYN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_compile_options(lubdyn PRIVATE ${LUBDYN_WARNINGS})
-target_link_libraries(lubdyn PRIVATE lubdyn_core CLI11::CLI11)
+target_link_libraries(lubdyn PRIVATE lubdyn_core CLI11::CLI11 OpenMP::OpenMP_CXX)

@@ -5,6 +5,7 @@
 // frames bit for bit.
 #include <gtest/gtest.h>
 #include <hdf5.h>
+#include <sched.h>
 #include <signal.h>
 #include <spawn.h>
 #include <sys/wait.h>
@@ -12,9 +13,11 @@
 
 #include <chrono>
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
 #include <fstream>
 #include <initializer_list>
+#include <map>
 #include <thread>
 
 #include <nlohmann/json.hpp>
@@ -293,6 +296,33 @@ TEST(Threads, SharedAssemblyOnTwoThreadsIsBitwiseIdenticalToOne) {
   expect_same_datasets(base / "t1", base / "t2", {"/particles/all/position/value", "/particles/all/velocity/value",
                                                   "/particles/all/angular_velocity/value"});
   EXPECT_EQ(j1.at("cg_iterations"), read_summary(base / "t2").at("cg_iterations"));
+}
+
+// With OMP_PROC_BIND set, as cluster job scripts often set it, the run that lubdyn re-executes
+// with OMP_THREAD_LIMIT (cli/thread_environment.cpp) must still give its two threads two
+// CPUs. It inherited the first place's CPU alone from the process before the exec and ran
+// both threads there, 1.7× slower; this fails then (both threads report the same affinity).
+TEST(Threads, BoundThreadsOfTheReexecutedRunGetTwoCpus) {
+  cpu_set_t allowed;
+  if (sched_getaffinity(0, sizeof allowed, &allowed) != 0 || CPU_COUNT(&allowed) < 2) GTEST_SKIP() << "needs two CPUs";
+  const fs::path base = testing::scratch_directory("threads-bind");
+  auto c = config_for(base / "run", {{"kind", "ab4"}, {"dt", 2e-4}});
+  c["run"] = {{"strain", 0.002}, {"sample_interval", 0.002}};
+  testing::write_text(base / "run.json", c.dump());
+  const fs::path err = base / "stderr.txt";
+  const std::string command = "env -u OMP_THREAD_LIMIT OMP_PROC_BIND=true OMP_PLACES=threads OMP_DISPLAY_AFFINITY=true "
+                              "'OMP_AFFINITY_FORMAT=lubdyn-thread %n cpus %A' " LUBDYN_EXECUTABLE " run --quiet --threads 2 " +
+                              (base / "run.json").string() + " 2> " + err.string() + " > /dev/null";
+  ASSERT_EQ(std::system(command.c_str()), 0) << command;
+  std::ifstream in(err);
+  std::map<int, std::string> cpus_of_thread;
+  for (std::string line; std::getline(in, line);) {
+    int thread = -1;
+    char cpus[64] = {};
+    if (std::sscanf(line.c_str(), "lubdyn-thread %d cpus %63s", &thread, cpus) == 2) cpus_of_thread[thread] = cpus;
+  }
+  ASSERT_EQ(cpus_of_thread.size(), 2u) << "OMP_DISPLAY_AFFINITY reported no two-thread team";
+  EXPECT_NE(cpus_of_thread[0], cpus_of_thread[1]);
 }
 
 TEST_F(Restart, SigtermWritesCheckpointAndExitsNonZero) {
