@@ -17,6 +17,7 @@ add_library(lubdyn_core
   mobility/subdomain_partition.cpp
   mobility/mobility_solver.cpp
   mobility/threading.cpp
+  model/contact_bookkeeping.cpp
   model/suspension_model.cpp
   integrators/adams_bashforth4.cpp
   integrators/cvode_adams.cpp

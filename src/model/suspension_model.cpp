@@ -141,10 +141,9 @@ double SuspensionModel::visit_pair_terms(std::size_t k, double strain, const dou
   if (law.in_contact(g.gap)) {
     // Hertz (2.6): −k_n(2ε−h)^{3/2} n on α, the opposite on β.
     sink.normal_force(law.hertz_normal_force_on_alpha(g.normal, g.gap));
-    const auto it = contacts_.find(geometry::pair_key(i, j));
-    if (it != contacts_.end()) {
+    if (const Contact* c = contact_of_pair_[k]) {
       // Friction (2.10): +k_t ξ on α, −k_t ξ on β, torque n × k_t ξ on both.
-      const Vec3 friction = law.tangential_stiffness * it->second.spring;
+      const Vec3 friction = law.tangential_stiffness * c->spring;
       sink.spring_force(friction, g.normal.cross(friction));
     }
   }
@@ -163,6 +162,7 @@ void SuspensionModel::assemble(double strain, const double* x) {
                                " at strain " + std::to_string(strain),
                            {static_cast<int>(k / 3)});
   ensure_neighbour_list(strain, x);
+  refresh_contact_index();  // the springs, by pair (contact_bookkeeping.cpp)
   const auto& pairs = neighbours_.pairs();
   PairScan total;
   if (resistance_.layout() == mobility::MatrixLayout::upper) {
@@ -317,47 +317,6 @@ void SuspensionModel::velocities(double strain, const double* x, double* dxdt) {
   evaluate(strain, x, dxdt);
 }
 
-void SuspensionModel::begin_step(double strain, const double* x, double* dxdt) {
-  evaluate(strain, x, dxdt);
-  sync_event_slots();
-  for (auto& [key, c] : contacts_) update_kinematics(c, strain, x);
-}
-
-void SuspensionModel::update_kinematics(Contact& c, double strain, const double* x) const {
-  const PairGeometry g = pair_geometry(c.i, c.j, x, strain);
-  const Vec6 ua = solution_.segment<6>(6 * c.i);
-  const Vec6 ub = solution_.segment<6>(6 * c.j);
-  c.normal = g.normal;
-  c.gap = g.gap;
-  c.normal_force = parameters_.contact.hertz_normal_force_magnitude(g.gap);
-  c.surface_velocity = physics::relative_surface_velocity(
-      g.normal, g.separation, ua.head<3>(), ub.head<3>(), geometry::imposed_rotation() + ua.tail<3>(),
-      geometry::imposed_rotation() + ub.tail<3>());
-}
-
-void SuspensionModel::end_step(double strain_old, double strain_new, const double* x_new) {
-  const double dstrain = strain_new - strain_old;
-  const auto& law = parameters_.contact;
-  // Persisting contacts: spring update (MODEL.md §4 steps 2–4); loss: forget (step 5).
-  for (auto it = contacts_.begin(); it != contacts_.end();) {
-    Contact& c = it->second;
-    const PairGeometry g = pair_geometry(c.i, c.j, x_new, strain_new);
-    if (!law.in_contact(g.gap)) {
-      it = contacts_.erase(it);
-      ++counters_.contact_losses;
-      continue;
-    }
-    const physics::SpringUpdate update = physics::update_tangential_spring(
-        law, c.spring, c.surface_velocity, c.normal_force, dstrain, g.normal);
-    c.spring = update.spring;
-    c.regime = update.regime;
-    ++it;
-  }
-  // Onset (step 1): new contacts start with ξ = 0.
-  counters_.contact_onsets += register_new_contacts(strain_new, x_new);
-  sync_event_slots();
-}
-
 void SuspensionModel::sync_event_slots() {
   if (slots_synced_for_build_ == neighbours_.builds()) return;
   slots_synced_for_build_ = neighbours_.builds();
@@ -446,8 +405,10 @@ bool SuspensionModel::handle_events(double /*strain*/, const double* /*x*/, std:
       c.i = static_cast<int>(key >> 32);
       c.j = static_cast<int>(key & 0xffffffffu);
       contacts_.emplace(key, c);
+      contact_index_stale_ = true;
       ++counters_.contact_onsets;
     } else if (contact_root > 0 && contacts_.erase(key)) {  // rising: loss, spring forgotten
+      contact_index_stale_ = true;
       ++counters_.contact_losses;
     }
     // Contact events need no restart: the Hertz force and the capped spring force both
@@ -460,39 +421,12 @@ bool SuspensionModel::handle_events(double /*strain*/, const double* /*x*/, std:
   return jump;
 }
 
-int SuspensionModel::register_new_contacts(double strain, const double* x) {
-  ensure_neighbour_list(strain, x);
-  int added = 0;
-  for (const auto& pr : neighbours_.pairs()) {
-    const std::uint64_t key = geometry::pair_key(pr.i, pr.j);
-    if (contacts_.count(key)) continue;
-    if (!parameters_.contact.in_contact(pair_geometry(pr.i, pr.j, x, strain).gap)) continue;
-    Contact c;
-    c.i = pr.i;
-    c.j = pr.j;
-    contacts_.emplace(key, c);
-    ++added;
-  }
-  return added;
-}
-
 double SuspensionModel::minimum_gap(double strain, const double* x) {
   ensure_neighbour_list(strain, x);
   double smallest = std::numeric_limits<double>::infinity();
   for (const auto& pr : neighbours_.pairs())
     smallest = std::min(smallest, pair_geometry(pr.i, pr.j, x, strain).gap);
   return smallest;
-}
-
-std::vector<Contact> SuspensionModel::contact_list(double strain, const double* x) const {
-  std::vector<Contact> list;
-  list.reserve(contacts_.size());
-  for (const auto& [key, stored] : contacts_) {
-    list.push_back(stored);
-    update_kinematics(list.back(), strain, x);
-  }
-  std::sort(list.begin(), list.end(), [](const Contact& a, const Contact& b) { return a.i != b.i ? a.i < b.i : a.j < b.j; });
-  return list;
 }
 
 ModelSnapshot SuspensionModel::snapshot() const {
@@ -521,25 +455,13 @@ void SuspensionModel::restore(const ModelSnapshot& s) {
     c.regime = static_cast<physics::FrictionRegime>(r.regime);
     contacts_.emplace(geometry::pair_key(r.i, r.j), c);
   }
+  contact_index_stale_ = true;
   counters_ = s.counters;
   neighbours_.restore(box_, s.neighbour_reference, s.neighbour_reference_strain, s.neighbour_builds);
   set_resistance_pattern();
   solution_ = Eigen::Map<const Eigen::VectorXd>(s.last_solution.data(), solution_.size());
   forget_solver_history();  // the snapshot holds the last solution only (as at a checkpoint)
   slots_synced_for_build_ = -1;
-}
-
-void SuspensionModel::set_contact_spring(int i, int j, const Vec3& spring) {
-  if (i > j) std::swap(i, j);
-  Contact& c = contacts_[geometry::pair_key(i, j)];
-  c.i = i;
-  c.j = j;
-  c.spring = spring;
-}
-
-void SuspensionModel::initialize_contacts(double strain, const double* x) {
-  contacts_.clear();
-  register_new_contacts(strain, x);
 }
 
 }  // namespace lubdyn::model

@@ -201,6 +201,16 @@ class SuspensionModel final : public integrators::DynamicsModel {
   void evaluate(double strain, const double* x, double* dxdt);
   /// Add every listed pair with h ≤ 2ε that is not yet a contact, with ξ = 0. Returns how many.
   int register_new_contacts(double strain, const double* x);
+  /// Add contacts with ξ = 0 for these listed pairs (sorted here, added in list order).
+  int add_contacts(std::vector<std::size_t>& listed);
+  /// The spring update of MODEL.md §4 steps 2–4 for contact c at the step's end (geometry g).
+  void update_spring(Contact& c, const PairGeometry& g, double dstrain) const;
+  /// contact_of_pair_ for the current list and map (a no-op when it is up to date).
+  void refresh_contact_index();
+  /// body(k, thread) for every listed pair k: with the full layout by runs of A's rows over
+  /// the threads, as the assembly shares its pairs; in list order on this thread otherwise.
+  template <class Body>
+  void for_each_pair_by_rows(Body body);
   /// Give every listed pair an event slot (at step boundaries only).
   void sync_event_slots();
   int events_per_slot() const;
@@ -221,6 +231,15 @@ class SuspensionModel final : public integrators::DynamicsModel {
   double solution_strain_ = std::numeric_limits<double>::quiet_NaN();
   double earlier_strain_ = std::numeric_limits<double>::quiet_NaN();
   std::unordered_map<std::uint64_t, Contact> contacts_;
+  // Each listed pair's contact (by index into neighbours_.pairs()), or null: pointers to the
+  // map's nodes, which stay put until erased. Made afresh after a rebuild of the list or a
+  // change of the map elsewhere (contact_index_stale_), kept in step by end_step; the
+  // assembly and the step-boundary loops read the springs through it (contact_bookkeeping.cpp).
+  std::vector<Contact*> contact_of_pair_;
+  std::size_t indexed_contacts_ = 0;  // non-null entries; fewer than contacts_: some unlisted
+  std::int64_t contact_index_build_ = -1;
+  bool contact_index_stale_ = true;
+  std::vector<std::vector<std::size_t>> found_by_thread_;  // losses and onsets, per thread
   double min_gap_ = 0.0;
   std::pair<int, int> min_gap_pair_{-1, -1};
   std::unique_ptr<mobility::MobilitySolver> fallback_solver_;  // CHOLMOD when CG fails

@@ -1,0 +1,192 @@
+// SuspensionModel's contacts at step boundaries (MODEL.md §4): the kinematics at the start of a
+// step, the spring update, losses and onsets at its end, and the index from listed pairs to
+// their contacts that the assembly reads the springs through.
+//
+// Contacts live in a hash map by pair key (contacts(), snapshots, the CVODE events). The loops
+// here run over the listed pairs instead, through contact_of_pair_: with the full layout
+// (assembly shared over threads) by runs of A's rows, as the assembly is (suspension_model.cpp,
+// assemble_by_slabs), so that a contact's node is written at the step boundary by the thread
+// whose assembly reads it, and no pair costs a hash lookup. Each contact's update depends on
+// that contact alone, losses are erased and onsets added in one thread afterwards, onsets in
+// list order as the one-thread loop over the list added them: the contacts, their springs and
+// the map's order are the same on any thread count (tests/test_restart.cpp, Threads).
+#include <omp.h>
+
+#include <algorithm>
+
+#include "lubdyn/model/suspension_model.hpp"
+
+namespace lubdyn::model {
+
+void SuspensionModel::refresh_contact_index() {
+  if (!contact_index_stale_ && contact_index_build_ == neighbours_.builds()) return;
+  const auto& pairs = neighbours_.pairs();
+  contact_of_pair_.assign(pairs.size(), nullptr);
+  indexed_contacts_ = 0;
+  for (std::size_t k = 0; k < pairs.size(); ++k) {
+    const auto it = contacts_.find(geometry::pair_key(pairs[k].i, pairs[k].j));
+    if (it == contacts_.end()) continue;
+    contact_of_pair_[k] = &it->second;  // unordered_map nodes do not move until erased
+    ++indexed_contacts_;
+  }
+  contact_index_build_ = neighbours_.builds();
+  contact_index_stale_ = false;
+}
+
+template <class Body>
+void SuspensionModel::for_each_pair_by_rows(Body body) {
+  const int threads = resistance_.layout() == mobility::MatrixLayout::full ? omp_get_max_threads() : 1;
+  if (static_cast<int>(found_by_thread_.size()) < threads) found_by_thread_.resize(static_cast<std::size_t>(threads));
+  if (threads == 1) {
+    const std::size_t count = neighbours_.pairs().size();
+    for (std::size_t k = 0; k < count; ++k) body(k, 0);
+    return;
+  }
+#pragma omp parallel num_threads(threads)
+  {
+    // The assembly's runs of rows (assemble_by_slabs), each pair once, by its first row.
+    const int team = omp_get_num_threads(), thread = omp_get_thread_num();
+    const int first = static_cast<int>(static_cast<long>(particles_) * thread / team);
+    const int last = static_cast<int>(static_cast<long>(particles_) * (thread + 1) / team);
+    for (int row = first; row < last; ++row)
+      for (std::size_t k : resistance_.pairs_with_first_row(row)) body(k, thread);
+  }
+}
+
+void SuspensionModel::begin_step(double strain, const double* x, double* dxdt) {
+  evaluate(strain, x, dxdt);  // its assembly refreshed the index
+  sync_event_slots();
+  if (indexed_contacts_ == contacts_.size()) {
+    for_each_pair_by_rows([&](std::size_t k, int) {
+      if (Contact* c = contact_of_pair_[k]) update_kinematics(*c, strain, x);
+    });
+  } else {  // a contact outside the list (set_contact_spring): every contact, from the map
+    for (auto& [key, c] : contacts_) update_kinematics(c, strain, x);
+  }
+}
+
+void SuspensionModel::update_kinematics(Contact& c, double strain, const double* x) const {
+  const PairGeometry g = pair_geometry(c.i, c.j, x, strain);
+  const Vec6 ua = solution_.segment<6>(6 * c.i);
+  const Vec6 ub = solution_.segment<6>(6 * c.j);
+  c.normal = g.normal;
+  c.gap = g.gap;
+  c.normal_force = parameters_.contact.hertz_normal_force_magnitude(g.gap);
+  c.surface_velocity = physics::relative_surface_velocity(
+      g.normal, g.separation, ua.head<3>(), ub.head<3>(), geometry::imposed_rotation() + ua.tail<3>(),
+      geometry::imposed_rotation() + ub.tail<3>());
+}
+
+void SuspensionModel::update_spring(Contact& c, const PairGeometry& g, double dstrain) const {
+  const physics::SpringUpdate update = physics::update_tangential_spring(
+      parameters_.contact, c.spring, c.surface_velocity, c.normal_force, dstrain, g.normal);
+  c.spring = update.spring;
+  c.regime = update.regime;
+}
+
+void SuspensionModel::end_step(double strain_old, double strain_new, const double* x_new) {
+  const double dstrain = strain_new - strain_old;
+  const auto& law = parameters_.contact;
+  const auto& pairs = neighbours_.pairs();
+  // The list for the onsets at x_new first (the spring update does not depend on it).
+  ensure_neighbour_list(strain_new, x_new);
+  refresh_contact_index();
+  if (indexed_contacts_ != contacts_.size()) {
+    // A contact outside the list (set by hand, or beyond the range after a rebuild): the
+    // persisting contacts from the map, as below, then the onsets.
+    for (auto it = contacts_.begin(); it != contacts_.end();) {
+      const PairGeometry g = pair_geometry(it->second.i, it->second.j, x_new, strain_new);
+      if (!law.in_contact(g.gap)) {
+        it = contacts_.erase(it);
+        ++counters_.contact_losses;
+        continue;
+      }
+      update_spring(it->second, g, dstrain);
+      ++it;
+    }
+    contact_index_stale_ = true;
+    counters_.contact_onsets += register_new_contacts(strain_new, x_new);
+  } else {
+    // One pass over the listed pairs. Persisting contacts: spring update (MODEL.md §4 steps
+    // 2–4); losses (step 5) and onsets (step 1, ξ = 0) noted for the pass after.
+    for (auto& found : found_by_thread_) found.clear();
+    std::vector<std::size_t> lost;
+    for_each_pair_by_rows([&](std::size_t k, int thread) {
+      const PairGeometry g = pair_geometry(pairs[k].i, pairs[k].j, x_new, strain_new);
+      Contact* c = contact_of_pair_[k];
+      const bool touching = law.in_contact(g.gap);
+      if (c && touching)
+        update_spring(*c, g, dstrain);
+      else if (c || touching)  // lost, or new: the erasures and onsets are told apart below
+        found_by_thread_[static_cast<std::size_t>(thread)].push_back(k);
+    });
+    std::vector<std::size_t> onsets;
+    for (const auto& found : found_by_thread_)
+      for (std::size_t k : found) (contact_of_pair_[k] ? lost : onsets).push_back(k);
+    for (std::size_t k : lost) {
+      contacts_.erase(geometry::pair_key(pairs[k].i, pairs[k].j));
+      contact_of_pair_[k] = nullptr;
+      --indexed_contacts_;
+      ++counters_.contact_losses;
+    }
+    counters_.contact_onsets += add_contacts(onsets);
+  }
+  sync_event_slots();
+}
+
+int SuspensionModel::add_contacts(std::vector<std::size_t>& listed) {
+  // In list order, as a loop over the list adds them: the map then holds its nodes in the same
+  // order on any thread count.
+  std::sort(listed.begin(), listed.end());
+  const auto& pairs = neighbours_.pairs();
+  for (std::size_t k : listed) {
+    Contact c;
+    c.i = pairs[k].i;
+    c.j = pairs[k].j;
+    contact_of_pair_[k] = &contacts_.emplace(geometry::pair_key(c.i, c.j), c).first->second;
+    ++indexed_contacts_;
+  }
+  return static_cast<int>(listed.size());
+}
+
+int SuspensionModel::register_new_contacts(double strain, const double* x) {
+  ensure_neighbour_list(strain, x);
+  refresh_contact_index();
+  for (auto& found : found_by_thread_) found.clear();
+  for_each_pair_by_rows([&](std::size_t k, int thread) {
+    const auto& pr = neighbours_.pairs()[k];
+    if (!contact_of_pair_[k] && parameters_.contact.in_contact(pair_geometry(pr.i, pr.j, x, strain).gap))
+      found_by_thread_[static_cast<std::size_t>(thread)].push_back(k);
+  });
+  std::vector<std::size_t> onsets;
+  for (const auto& found : found_by_thread_) onsets.insert(onsets.end(), found.begin(), found.end());
+  return add_contacts(onsets);
+}
+
+std::vector<Contact> SuspensionModel::contact_list(double strain, const double* x) const {
+  std::vector<Contact> list;
+  list.reserve(contacts_.size());
+  for (const auto& [key, stored] : contacts_) {
+    list.push_back(stored);
+    update_kinematics(list.back(), strain, x);
+  }
+  std::sort(list.begin(), list.end(), [](const Contact& a, const Contact& b) { return a.i != b.i ? a.i < b.i : a.j < b.j; });
+  return list;
+}
+
+void SuspensionModel::set_contact_spring(int i, int j, const Vec3& spring) {
+  if (i > j) std::swap(i, j);
+  Contact& c = contacts_[geometry::pair_key(i, j)];
+  c.i = i;
+  c.j = j;
+  c.spring = spring;
+  contact_index_stale_ = true;
+}
+
+void SuspensionModel::initialize_contacts(double strain, const double* x) {
+  contacts_.clear();
+  contact_index_stale_ = true;
+  register_new_contacts(strain, x);
+}
+
+}  // namespace lubdyn::model
