@@ -14,3 +14,4 @@ target_compile_definitions(lubdyn_benchmarks PRIVATE LUBDYN_BENCH_DATA="${CMAKE_
 # What two threads can gain on the machine at hand (barrier, cache-line round trip, shared units).
 add_executable(lubdyn_thread_probe thread_probe.cpp)
 target_link_libraries(lubdyn_thread_probe PRIVATE benchmark::benchmark OpenMP::OpenMP_CXX)
+target_include_directories(lubdyn_thread_probe PRIVATE ${PROJECT_SOURCE_DIR}/src)  # mobility/team_barrier.hpp

@@ -1,16 +1,18 @@
 // What two threads of one process can gain on this machine, apart from lubdyn: the cost of an
-// OpenMP barrier, the round trip of one cache line between two threads, and whether two
-// threads each doing private work slow each other down. lubdyn's near-contact CG with additive
-// subdomains meets 5 barriers per iteration and moves the vectors near its threads' slab faces
-// between the cores (PERFORMANCE.md, "Two threads: what the machine allows", "A numbered by
-// slabs"), so these are the overheads
-// to set against what a second thread saves at a given N on a given machine.
+// OpenMP barrier (and of the TeamBarrier that lubdyn's CG uses instead), the round trip of one
+// cache line between two threads, and whether two threads each doing private work slow each
+// other down. lubdyn's near-contact CG with additive subdomains meets 5 barriers per iteration
+// and moves the vectors near its threads' slab faces between the cores (PERFORMANCE.md, "Two
+// threads: what the machine allows", "A numbered by slabs", "A barrier of our own"), so these
+// are the overheads to set against what a second thread saves at a given N on a given machine.
 //   build/bench/lubdyn_thread_probe
 #include <benchmark/benchmark.h>
 #include <omp.h>
 
 #include <atomic>
 #include <vector>
+
+#include "mobility/team_barrier.hpp"
 
 namespace {
 
@@ -26,6 +28,17 @@ void BM_OmpBarrierTimes1000(benchmark::State& state) {
   }
 }
 BENCHMARK(BM_OmpBarrierTimes1000)->Unit(benchmark::kMicrosecond)->UseRealTime();
+
+// The same with lubdyn's TeamBarrier (src/mobility/team_barrier.hpp), which the near-contact
+// CG's loops end at instead.
+void BM_TeamBarrierTimes1000(benchmark::State& state) {
+  lubdyn::mobility::TeamBarrier barrier;
+  for (auto _ : state) {
+#pragma omp parallel num_threads(2)
+    for (int i = 0; i < kRounds; ++i) barrier.wait(omp_get_num_threads());
+  }
+}
+BENCHMARK(BM_TeamBarrierTimes1000)->Unit(benchmark::kMicrosecond)->UseRealTime();
 
 // kRounds round trips of one cache line: each thread waits for the other's write to a shared
 // counter, then writes it back (acquire/release), so every round moves the line there and back.

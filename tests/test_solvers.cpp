@@ -2,10 +2,13 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <atomic>
 #include <limits>
 #include <stdexcept>
+#include <thread>
 
 #include "lubdyn/model/suspension_model.hpp"
+#include "mobility/team_barrier.hpp"
 #include "lubdyn/simulation/initial_state.hpp"
 #include "test_helpers.hpp"
 
@@ -238,3 +241,29 @@ TEST(Solvers, CgReportsNonConvergence) {
 
 }  // namespace
 }  // namespace lubdyn
+
+// The CG's own barrier (src/mobility/team_barrier.hpp) on two std::threads (the suite caps
+// OpenMP at one): in each round each thread publishes the round number, waits, and must then
+// see the other's number of this round (the barrier's release/acquire), then waits again
+// before the next round overwrites it. Relaxed stores and loads for the numbers, so that only
+// the barrier orders them; with a barrier that returns at once this fails within a few rounds
+// (tried). 20 000 rounds: ~0.1 s.
+TEST(TeamBarrier, TwoThreadsSeeEachOthersWritesOfTheRound) {
+  lubdyn::mobility::TeamBarrier barrier;
+  std::atomic<int> published[2] = {-1, -1};
+  std::atomic<int> stale_reads{0};
+  constexpr int kRounds = 20000;
+  const auto worker = [&](int me) {
+    for (int round = 0; round < kRounds; ++round) {
+      published[me].store(round, std::memory_order_relaxed);
+      barrier.wait(2);
+      if (published[1 - me].load(std::memory_order_relaxed) != round) stale_reads.fetch_add(1);
+      barrier.wait(2);
+    }
+  };
+  std::thread other(worker, 1);
+  worker(0);
+  other.join();
+  EXPECT_EQ(stale_reads.load(), 0);
+  barrier.wait(1);  // a team of one does not wait
+}

@@ -1,5 +1,7 @@
 #include "near_contact_preconditioner.hpp"
 
+#include <omp.h>
+
 #include <algorithm>
 #include <string>
 
@@ -430,15 +432,19 @@ bool NearContactPreconditioner::apply_in_team(const Eigen::VectorXd& r, Eigen::V
 }
 
 bool NearContactPreconditioner::solve_subdomains_in_team(const Eigen::VectorXd& r) {
-  // Each thread one contiguous run of by_position_ (a static schedule): with A numbered by
-  // slabs, the subdomains of its own slab, whose r it reads and whose copies it sums in the
-  // loop after, mostly in its own cache. Against the dynamic schedule, largest first, on two
-  // threads: 0.92× the time at N = 4000, 1.00× at N = 859; a split balanced by the copies
-  // instead of their count: 1.00× and 1.03× (PERFORMANCE.md, "A numbered by slabs"). Who
-  // solves a subdomain does not change the bits.
+  // Each thread one contiguous run of by_position_ (⌈count / threads⌉ each, as an `omp for`'s
+  // static schedule, closed by a TeamBarrier instead of its barrier: team_barrier.hpp): with A
+  // numbered by slabs, the subdomains of its own slab, whose r it reads and whose copies it
+  // sums in the loop after, mostly in its own cache. Against the dynamic schedule, largest
+  // first, on two threads: 0.92× the time at N = 4000, 1.00× at N = 859; a split balanced by
+  // the copies instead of their count: 1.00× and 1.03×; by the factors' blocks, no better
+  // (PERFORMANCE.md, "A numbered by slabs", "A barrier of our own"). Who solves a subdomain
+  // does not change the bits.
   const int count = static_cast<int>(by_position_.size());
-#pragma omp for schedule(static)
-  for (int q = 0; q < count; ++q) {
+  const int team = omp_get_num_threads(), thread = omp_get_thread_num();
+  const int per_thread = (count + team - 1) / team;
+  const int first = std::min(count, per_thread * thread), last = std::min(count, per_thread * (thread + 1));
+  for (int q = first; q < last; ++q) {
     const int s = by_position_[static_cast<std::size_t>(q)];
     Subdomain& sub = *subdomains_[static_cast<std::size_t>(s)];
     const Eigen::Index offset = 6 * static_cast<Eigen::Index>(sub.first_copy);
@@ -451,6 +457,7 @@ bool NearContactPreconditioner::solve_subdomains_in_team(const Eigen::VectorXd& 
       failed_subdomain_ = std::max(failed_subdomain_, s);
     }
   }
+  solve_barrier_.wait(team);
   return failed_subdomain_ < 0;
 }
 

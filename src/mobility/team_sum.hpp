@@ -5,11 +5,15 @@
 // sums in chunk order. The fused CG loop (cg_solver.cpp) relies on it for its dot products, so
 // that a run on two threads reproduces the one-thread trajectory exactly (tests/test_restart.cpp,
 // Threads). Private to src/mobility.
+#include <omp.h>
+
 #include <algorithm>
 #include <array>
 #include <vector>
 
 #include <Eigen/Core>
+
+#include "team_barrier.hpp"
 
 namespace lubdyn::mobility {
 
@@ -27,7 +31,7 @@ class TeamSum {
   }
   Eigen::Index chunks() const { return static_cast<Eigen::Index>(buffers_[0].size()); }
 
-  /// Called by every thread of the team (an `omp for` over the chunks, then its barrier):
+  /// Called by every thread of the team (each its run of the chunks, then a barrier):
   /// Σ_chunks chunk_sum(first, last). `parity` is the calling thread's own toggle: the two
   /// buffers alternate, so a thread that races ahead into the next sum does not overwrite
   /// chunk sums another thread is still adding (a barrier separates every second sum).
@@ -43,16 +47,22 @@ class TeamSum {
     return sum;
   }
 
-  /// Called by every thread of the team: body(chunk, first, last) for each chunk, shared out
-  /// as an `omp for` (closing barrier), for element-wise updates over the same chunks.
+  /// Called by every thread of the team: body(chunk, first, last) for each chunk of the
+  /// calling thread's run (thread t of T: chunks [count·t/T, count·(t+1)/T), the same runs in
+  /// every such loop), then a barrier; for element-wise updates over the same chunks. Outside
+  /// a parallel region, every chunk on this thread. (A TeamBarrier, not an `omp for`'s:
+  /// team_barrier.hpp.)
   template <class Body>
   void for_each_chunk(Body body) const {
     const Eigen::Index count = chunks();
-#pragma omp for schedule(static)
-    for (Eigen::Index c = 0; c < count; ++c) body(c, c * chunk_length, std::min(length_, (c + 1) * chunk_length));
+    const int team = omp_get_num_threads(), thread = omp_get_thread_num();
+    const Eigen::Index first = count * thread / team, last = count * (thread + 1) / team;
+    for (Eigen::Index c = first; c < last; ++c) body(c, c * chunk_length, std::min(length_, (c + 1) * chunk_length));
+    barrier_.wait(team);
   }
 
  private:
+  mutable TeamBarrier barrier_;
   Eigen::Index length_ = 0;
   std::array<std::vector<double>, 2> buffers_;
 };

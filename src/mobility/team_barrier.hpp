@@ -1,0 +1,53 @@
+#pragma once
+// A barrier for the threads of one OpenMP team that spins on one cache line. libgomp's barrier
+// costs ~1.5 µs on two threads of the machines measured, this one ~0.3–0.5 µs
+// (build/bench/lubdyn_thread_probe, BM_OmpBarrierTimes1000 against BM_TeamBarrierTimes1000),
+// and the near-contact CG meets five per iteration, of ~0.1 ms at N = 859 (PERFORMANCE.md,
+// "A barrier of our own"). The CG's shared loops (team_sum.hpp, the additive subdomain solves)
+// therefore split their ranges by hand and end at one of these instead of an `omp for`'s
+// barrier. Private to src/mobility.
+#include <atomic>
+#include <thread>
+
+namespace lubdyn::mobility {
+
+/// The spin-wait hint of the CPU (x86 `pause`, Arm `yield`), nothing elsewhere.
+inline void cpu_relax() {
+#if defined(__x86_64__) || defined(__i386__)
+  __builtin_ia32_pause();
+#elif defined(__aarch64__)
+  asm volatile("yield");
+#endif
+}
+
+class TeamBarrier {
+ public:
+  /// Called by every thread of a team of `team` (omp_get_num_threads()), the same number of
+  /// times by each: returns once all have arrived, with every write made before the call by
+  /// any of them visible to all. A team of one returns at once.
+  void wait(int team) {
+    if (team <= 1) return;
+    const unsigned generation = generation_.load(std::memory_order_acquire);
+    // The arrivals form one release sequence, which the last thread acquires before it opens
+    // the next generation (release), which every waiting thread acquires.
+    if (arrived_.fetch_add(1, std::memory_order_acq_rel) == static_cast<unsigned>(team) - 1) {
+      arrived_.store(0, std::memory_order_relaxed);
+      generation_.store(generation + 1, std::memory_order_release);
+      return;
+    }
+    for (unsigned spins = 0; generation_.load(std::memory_order_acquire) == generation; ++spins) {
+      // More threads than cores: after ~a millisecond of spinning, give the core away.
+      if (spins < kSpinsBeforeYield)
+        cpu_relax();
+      else
+        std::this_thread::yield();
+    }
+  }
+
+ private:
+  static constexpr unsigned kSpinsBeforeYield = 20000;
+  alignas(64) std::atomic<unsigned> arrived_{0};
+  alignas(64) std::atomic<unsigned> generation_{0};  // a line of its own: the waiters read it
+};
+
+}  // namespace lubdyn::mobility
