@@ -6,6 +6,9 @@
 // "A barrier of our own"). The CG's shared loops (team_sum.hpp, the additive subdomain solves)
 // therefore split their ranges by hand and end at one of these instead of an `omp for`'s
 // barrier. Private to src/mobility.
+#include <omp.h>
+
+#include <algorithm>
 #include <atomic>
 #include <thread>
 
@@ -35,9 +38,13 @@ class TeamBarrier {
       generation_.store(generation + 1, std::memory_order_release);
       return;
     }
+    // A thread that is late because the OS has not run it is waited for on a yielded core:
+    // at once when the team has more threads than the process has CPUs (as libgomp throttles
+    // its spinning then; --threads 4 on 2 cores spun 8× slower with ~20 000 spins first),
+    // after ~0.5 ms of spinning otherwise.
+    const unsigned spins_before_yield = static_cast<unsigned>(team) > usable_cpus() ? 64u : 20000u;
     for (unsigned spins = 0; generation_.load(std::memory_order_acquire) == generation; ++spins) {
-      // More threads than cores: after ~a millisecond of spinning, give the core away.
-      if (spins < kSpinsBeforeYield)
+      if (spins < spins_before_yield)
         cpu_relax();
       else
         std::this_thread::yield();
@@ -45,7 +52,9 @@ class TeamBarrier {
   }
 
  private:
-  static constexpr unsigned kSpinsBeforeYield = 20000;
+  // The process's CPUs (omp_get_num_procs: from its affinity mask at start-up, before
+  // OMP_PROC_BIND narrows each thread's own).
+  static unsigned usable_cpus() { return static_cast<unsigned>(std::max(1, omp_get_num_procs())); }
   alignas(64) std::atomic<unsigned> arrived_{0};
   alignas(64) std::atomic<unsigned> generation_{0};  // a line of its own: the waiters read it
 };
