@@ -1,10 +1,11 @@
-// What two threads of one process can gain on this machine, apart from lubdyn: the cost of an
-// OpenMP barrier (and of the TeamBarrier that lubdyn's CG uses instead), the round trip of one
-// cache line between two threads, and whether two threads each doing private work slow each
-// other down. lubdyn's near-contact CG with additive subdomains meets 5 barriers per iteration
-// and moves the vectors near its threads' slab faces between the cores (PERFORMANCE.md, "Two
-// threads: what the machine allows", "A numbered by slabs", "A barrier of our own"), so these
-// are the overheads to set against what a second thread saves at a given N on a given machine.
+// What two threads of one process can gain on this machine, apart from lubdyn's own work: the
+// cost of an OpenMP barrier (and of the TeamBarrier that lubdyn's CG uses instead), the round
+// trip of one cache line between two threads, and whether two threads each doing private work
+// slow each other down. lubdyn's near-contact CG with additive subdomains meets 5 barriers per
+// iteration and moves the vectors near its threads' slab faces between the cores
+// (PERFORMANCE.md, "Two threads: what the machine allows", "A numbered by slabs", "Contacts by
+// pair and a barrier of our own"), so these are the overheads to set against what a second
+// thread saves at a given N on a given machine.
 //   build/bench/lubdyn_thread_probe
 #include <benchmark/benchmark.h>
 #include <omp.h>

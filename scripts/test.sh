@@ -23,11 +23,14 @@ CC=clang CXX=clang++ cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=RelWithDebInfo 
   -DLUBDYN_SANITIZE=ON -DLUBDYN_FUZZ=ON > build-asan.configure.log
 cmake --build build-asan -j "$jobs" --target lubdyn_unit_tests lubdyn lubdyn_config_fuzzer
 # The slowest end-to-end tests (campaigns, restarts, the smoke run, long synthetic series) are covered by
-# the release run above; under the sanitizers the unit and CLI tests below suffice.
+# the release run above; under the sanitizers the unit and CLI tests below suffice. Thread binding
+# (Threads.BoundThreads*) is checked by the release run only: this build loads two OpenMP runtimes
+# (clang's libomp for lubdyn, libgomp for CHOLMOD), and libgomp's binding of the initial thread at
+# start-up leaves libomp one place, whatever lubdyn does.
 OMP_THREAD_LIMIT=1 OPENBLAS_NUM_THREADS=1 KMP_WARNINGS=0 ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 \
   LSAN_OPTIONS="suppressions=$PWD/scripts/lsan.supp:print_suppressions=0" \
   build-asan/tests/lubdyn_unit_tests \
-  --gtest_filter='-CampaignCli.*:Restart.*:SmokeRun.*:Analysis.RandomWalk*:Analysis.Ballistic*:Analysis.VelocityAuto*'
+  --gtest_filter='-CampaignCli.*:Restart.*:SmokeRun.*:Analysis.RandomWalk*:Analysis.Ballistic*:Analysis.VelocityAuto*:Threads.BoundThreads*'
 corpus="$(mktemp -d)"
 cp fuzz/corpus/config/* "$corpus"/
 build-asan/fuzz/lubdyn_config_fuzzer "$corpus" -max_total_time=30 -max_len=4096 -print_final_stats=1 2>&1 | tail -4

@@ -309,12 +309,13 @@ TEST(Threads, BoundThreadsOfTheReexecutedRunGetTwoCpus) {
   auto c = config_for(base / "run", {{"kind", "ab4"}, {"dt", 2e-4}});
   c["run"] = {{"strain", 0.002}, {"sample_interval", 0.002}};
   testing::write_text(base / "run.json", c.dump());
-  const fs::path err = base / "stderr.txt";
+  // Both streams: libgomp prints the affinities on stderr, LLVM's libomp on stdout.
+  const fs::path output = base / "output.txt";
   const std::string command = "env -u OMP_THREAD_LIMIT OMP_PROC_BIND=true OMP_PLACES=threads OMP_DISPLAY_AFFINITY=true "
                               "'OMP_AFFINITY_FORMAT=lubdyn-thread %n cpus %A' " LUBDYN_EXECUTABLE " run --quiet --threads 2 " +
-                              (base / "run.json").string() + " 2> " + err.string() + " > /dev/null";
+                              (base / "run.json").string() + " > " + output.string() + " 2>&1";
   ASSERT_EQ(std::system(command.c_str()), 0) << command;
-  std::ifstream in(err);
+  std::ifstream in(output);
   std::map<int, std::string> cpus_of_thread;
   for (std::string line; std::getline(in, line);) {
     int thread = -1;

@@ -437,9 +437,9 @@ bool NearContactPreconditioner::solve_subdomains_in_team(const Eigen::VectorXd& 
   // numbered by slabs, the subdomains of its own slab, whose r it reads and whose copies it
   // sums in the loop after, mostly in its own cache. Against the dynamic schedule, largest
   // first, on two threads: 0.92× the time at N = 4000, 1.00× at N = 859; a split balanced by
-  // the copies instead of their count: 1.00× and 1.03×; by the factors' blocks, no better
-  // (PERFORMANCE.md, "A numbered by slabs", "A barrier of our own"). Who solves a subdomain
-  // does not change the bits.
+  // the copies instead of their count: 1.00× and 1.03×; by the factors' blocks, or by work
+  // stealing from both ends, no clear gain (PERFORMANCE.md, "A numbered by slabs", "Contacts
+  // by pair and a barrier of our own"). Who solves a subdomain does not change the bits.
   const int count = static_cast<int>(by_position_.size());
   const int team = omp_get_num_threads(), thread = omp_get_thread_num();
   const int per_thread = (count + team - 1) / team;

@@ -158,8 +158,8 @@ class NearContactPreconditioner {
   SchwarzSweep schwarz_;
   std::vector<std::unique_ptr<Subdomain>> subdomains_;
   std::vector<int> schedule_;          // subdomain indices, largest first (dynamic schedule)
-  std::vector<int> by_position_;
-  TeamBarrier solve_barrier_;          // closes the additive solves (solve_subdomains_in_team)       // additive: subdomain indices by the mean block row of their copies
+  std::vector<int> by_position_;       // additive: subdomain indices by the mean block row of their copies
+  TeamBarrier solve_barrier_;          // closes the additive solves (solve_subdomains_in_team)
   std::vector<std::size_t> coupled_;   // pair indices of A in P's pattern
   std::vector<char> in_pattern_;       // per pair of A
   std::vector<int> copy_particle_;     // per copy (block of some P_s): its particle's row of A

@@ -1,11 +1,11 @@
 #pragma once
 // A barrier for the threads of one OpenMP team that spins on one cache line. libgomp's barrier
-// costs ~1.5 µs on two threads of the machines measured, this one ~0.3–0.5 µs
+// costs ~1.4 µs on two threads of the machines measured, this one ~0.25–0.5 µs
 // (build/bench/lubdyn_thread_probe, BM_OmpBarrierTimes1000 against BM_TeamBarrierTimes1000),
 // and the near-contact CG meets five per iteration, of ~0.1 ms at N = 859 (PERFORMANCE.md,
-// "A barrier of our own"). The CG's shared loops (team_sum.hpp, the additive subdomain solves)
-// therefore split their ranges by hand and end at one of these instead of an `omp for`'s
-// barrier. Private to src/mobility.
+// "Contacts by pair and a barrier of our own"). The CG's shared loops (team_sum.hpp, the
+// additive subdomain solves) therefore split their ranges by hand and end at one of these
+// instead of an `omp for`'s barrier. Private to src/mobility.
 #include <omp.h>
 
 #include <algorithm>

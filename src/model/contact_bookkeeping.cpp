@@ -87,10 +87,10 @@ void SuspensionModel::update_spring(Contact& c, const PairGeometry& g, double ds
 void SuspensionModel::end_step(double strain_old, double strain_new, const double* x_new) {
   const double dstrain = strain_new - strain_old;
   const auto& law = parameters_.contact;
-  const auto& pairs = neighbours_.pairs();
   // The list for the onsets at x_new first (the spring update does not depend on it).
   ensure_neighbour_list(strain_new, x_new);
   refresh_contact_index();
+  const auto& pairs = neighbours_.pairs();
   if (indexed_contacts_ != contacts_.size()) {
     // A contact outside the list (set by hand, or beyond the range after a rebuild): the
     // persisting contacts from the map, as below, then the onsets.

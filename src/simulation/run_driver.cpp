@@ -109,7 +109,8 @@ class RunDriver {
     // and checkpoints would describe another run, so they go before anything is written.
     for (const char* stale : {"summary.json", "failure.json", "checkpoint.h5", "checkpoint.h5.prev",
                               "checkpoint.h5.prev.tmp", "checkpoint.h5.tmp", "checkpoint_failed_state.h5",
-                              "checkpoint_failed_state.h5.prev", "checkpoint_failed_state.h5.prev.tmp"}) {
+                              "checkpoint_failed_state.h5.prev", "checkpoint_failed_state.h5.prev.tmp",
+                              "checkpoint_failed_state.h5.tmp"}) {
       std::error_code ec;
       fs::remove(path(stale), ec);
     }
