@@ -44,10 +44,9 @@ void SuspensionModel::for_each_pair_by_rows(Body body) {
   }
 #pragma omp parallel num_threads(threads)
   {
-    // The assembly's runs of rows (assemble_by_slabs), each pair once, by its first row.
-    const int team = omp_get_num_threads(), thread = omp_get_thread_num();
-    const int first = static_cast<int>(static_cast<long>(particles_) * thread / team);
-    const int last = static_cast<int>(static_cast<long>(particles_) * (thread + 1) / team);
+    // The assembly's runs of rows, each pair once, by its first row.
+    const int thread = omp_get_thread_num();
+    const auto [first, last] = rows_of_thread(thread, omp_get_num_threads());
     for (int row = first; row < last; ++row)
       for (std::size_t k : resistance_.pairs_with_first_row(row)) body(k, thread);
   }
@@ -56,7 +55,7 @@ void SuspensionModel::for_each_pair_by_rows(Body body) {
 void SuspensionModel::begin_step(double strain, const double* x, double* dxdt) {
   evaluate(strain, x, dxdt);  // its assembly refreshed the index
   sync_event_slots();
-  if (indexed_contacts_ == contacts_.size()) {
+  if (all_contacts_indexed()) {
     for_each_pair_by_rows([&](std::size_t k, int) {
       if (Contact* c = contact_of_pair_[k]) update_kinematics(*c, strain, x);
     });
@@ -91,7 +90,7 @@ void SuspensionModel::end_step(double strain_old, double strain_new, const doubl
   ensure_neighbour_list(strain_new, x_new);
   refresh_contact_index();
   const auto& pairs = neighbours_.pairs();
-  if (indexed_contacts_ != contacts_.size()) {
+  if (!all_contacts_indexed()) {
     // A contact outside the list (set by hand, or beyond the range after a rebuild): the
     // persisting contacts from the map, as below, then the onsets.
     for (auto it = contacts_.begin(); it != contacts_.end();) {

@@ -212,6 +212,11 @@ void SuspensionModel::assemble(double strain, const double* x) {
   if (total.smallest_pair < pairs.size()) min_gap_pair_ = {pairs[total.smallest_pair].i, pairs[total.smallest_pair].j};
 }
 
+std::pair<int, int> SuspensionModel::rows_of_thread(int thread, int team) const {
+  return {static_cast<int>(static_cast<long>(particles_) * thread / team),
+          static_cast<int>(static_cast<long>(particles_) * (thread + 1) / team)};
+}
+
 void SuspensionModel::assemble_by_slabs(double strain, const double* x, PairScan& total) {
   // Each thread one run of A's rows, [first, last): with A numbered by slabs, one slab of the
   // box. It resets its rows' block columns and forces, then adds, for each of its rows in
@@ -228,9 +233,7 @@ void SuspensionModel::assemble_by_slabs(double strain, const double* x, PairScan
 #pragma omp parallel
   {
     PairScan scan;
-    const int threads = omp_get_num_threads(), thread = omp_get_thread_num();
-    const int first = static_cast<int>(static_cast<long>(particles_) * thread / threads);
-    const int last = static_cast<int>(static_cast<long>(particles_) * (thread + 1) / threads);
+    const auto [first, last] = rows_of_thread(omp_get_thread_num(), omp_get_num_threads());
     const auto force_of = [this](int row) { return Eigen::Map<Vec6>(rhs_.data() + 6 * static_cast<Eigen::Index>(row)); };
     for (int row = first; row < last; ++row) {
       resistance_.reset_block_column_to_drag(order[static_cast<std::size_t>(row)]);

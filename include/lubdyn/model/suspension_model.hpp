@@ -9,6 +9,7 @@
 #include <memory>
 #include <stdexcept>
 #include <unordered_map>
+#include <utility>
 #include <vector>
 
 #include <Eigen/Core>
@@ -198,6 +199,10 @@ class SuspensionModel final : public integrators::DynamicsModel {
   double visit_pair_terms(std::size_t k, double strain, const double* x, Sink& sink) const;
   /// The full layout's assembly, shared over the threads by runs of A's rows (assemble()).
   void assemble_by_slabs(double strain, const double* x, PairScan& total);
+  /// The run [first, last) of A's rows that thread `thread` of a team of `team` takes in the
+  /// assembly and in the step-boundary contact loops: the same runs, so that each thread
+  /// writes the contacts its assembly reads.
+  std::pair<int, int> rows_of_thread(int thread, int team) const;
   void evaluate(double strain, const double* x, double* dxdt);
   /// Add every listed pair with h ≤ 2ε that is not yet a contact, with ξ = 0. Returns how many.
   int register_new_contacts(double strain, const double* x);
@@ -207,6 +212,9 @@ class SuspensionModel final : public integrators::DynamicsModel {
   void update_spring(Contact& c, const PairGeometry& g, double dstrain) const;
   /// contact_of_pair_ for the current list and map (a no-op when it is up to date).
   void refresh_contact_index();
+  /// Every contact has a listed pair in the (fresh) index; false after set_contact_spring for
+  /// an unlisted pair, when the step-boundary loops fall back to the map.
+  bool all_contacts_indexed() const { return indexed_contacts_ == contacts_.size(); }
   /// body(k, thread) for every listed pair k: with the full layout by runs of A's rows over
   /// the threads, as the assembly shares its pairs; in list order on this thread otherwise.
   template <class Body>
