@@ -52,9 +52,14 @@ class TeamBarrier {
   }
 
  private:
-  // The process's CPUs (omp_get_num_procs: from its affinity mask at start-up, before
-  // OMP_PROC_BIND narrows each thread's own).
-  static unsigned usable_cpus() { return static_cast<unsigned>(std::max(1, omp_get_num_procs())); }
+  // The process's CPUs (omp_get_num_procs: from its affinity mask, before OMP_PROC_BIND
+  // narrows each thread's own), asked once: libgomp asks the kernel on every call
+  // (pthread_getaffinity_np, a system call), which made each wait ~0.57 µs slower on the
+  // critical path (BM_TeamBarrierTimes1000: 0.83 against 0.26 µs per barrier).
+  static unsigned usable_cpus() {
+    static const unsigned cpus = static_cast<unsigned>(std::max(1, omp_get_num_procs()));
+    return cpus;
+  }
   alignas(64) std::atomic<unsigned> arrived_{0};
   alignas(64) std::atomic<unsigned> generation_{0};  // a line of its own: the waiters read it
 };
