@@ -3,12 +3,14 @@
 
 #include <algorithm>
 #include <atomic>
+#include <chrono>
 #include <limits>
 #include <stdexcept>
 #include <thread>
 
 #include "lubdyn/model/suspension_model.hpp"
 #include "mobility/team_barrier.hpp"
+#include "mobility/team_work_ranges.hpp"
 #include "lubdyn/simulation/initial_state.hpp"
 #include "test_helpers.hpp"
 
@@ -266,4 +268,40 @@ TEST(TeamBarrier, TwoThreadsSeeEachOthersWritesOfTheRound) {
   other.join();
   EXPECT_EQ(stale_reads.load(), 0);
   barrier.wait(1);  // a team of one does not wait
+}
+
+// The additive subdomain solves' sharing (src/mobility/team_work_ranges.hpp) on three
+// std::threads: thirty items in runs of ten, thread 1 slowed by a sleep per item (so that
+// thread 0 takes from the front of its run and thread 2 from the end), for 20
+// rounds separated by barriers (as the CG's iterations are). Every item must be taken exactly
+// once in every round (a claim from a stale or torn run would take one twice or not at all),
+// and the fast threads must have taken some of the slow one's run (otherwise nothing is
+// shared). The sleep (0.2 ms) is ~1000× a claim, so the second check cannot fail by chance;
+// ~50 ms in all.
+TEST(TeamWorkRanges, EveryItemOnceAndTheSlowThreadsRunShared) {
+  constexpr int kThreads = 3, kPerThread = 10, kItems = kThreads * kPerThread, kRounds = 20;
+  lubdyn::mobility::TeamWorkRanges ranges(kThreads);
+  ASSERT_EQ(ranges.capacity(), kThreads);
+  lubdyn::mobility::TeamBarrier barrier;
+  std::atomic<int> taken[kRounds][kItems] = {};
+  std::atomic<int> stolen_from_slow{0};
+  const auto worker = [&](int me) {
+    for (int round = 0; round < kRounds; ++round) {
+      ranges.run(me * kPerThread, (me + 1) * kPerThread, kThreads, me, [&](int item) {
+        taken[round][item].fetch_add(1, std::memory_order_relaxed);
+        if (me == 1) std::this_thread::sleep_for(std::chrono::microseconds(200));
+        if (me != 1 && item >= kPerThread && item < 2 * kPerThread) stolen_from_slow.fetch_add(1, std::memory_order_relaxed);
+      });
+      barrier.wait(kThreads);
+    }
+  };
+  std::thread second(worker, 1), third(worker, 2);
+  worker(0);
+  second.join();
+  third.join();
+  int wrong = 0;
+  for (auto& round : taken)
+    for (auto& count : round) wrong += count.load() != 1;
+  EXPECT_EQ(wrong, 0) << "items taken other than once";
+  EXPECT_GT(stolen_from_slow.load(), kRounds) << "the fast threads did not share the slow one's run";
 }

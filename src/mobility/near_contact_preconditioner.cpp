@@ -50,7 +50,7 @@ int for_each_subdomain(const std::vector<int>& schedule, Body body) {
 }  // namespace
 
 NearContactPreconditioner::NearContactPreconditioner(double coupling_gap, int subdomain_size, SchwarzSweep schwarz)
-    : coupling_gap_(coupling_gap), subdomain_size_(subdomain_size), schwarz_(schwarz) {}
+    : coupling_gap_(coupling_gap), subdomain_size_(subdomain_size), schwarz_(schwarz), solve_runs_(omp_get_max_threads()) {}
 
 NearContactPreconditioner::~NearContactPreconditioner() { release(); }
 
@@ -432,19 +432,20 @@ bool NearContactPreconditioner::apply_in_team(const Eigen::VectorXd& r, Eigen::V
 }
 
 bool NearContactPreconditioner::solve_subdomains_in_team(const Eigen::VectorXd& r) {
-  // Each thread one contiguous run of by_position_ (⌈count / threads⌉ each, as an `omp for`'s
-  // static schedule, closed by a TeamBarrier instead of its barrier: team_barrier.hpp): with A
-  // numbered by slabs, the subdomains of its own slab, whose r it reads and whose copies it
-  // sums in the loop after, mostly in its own cache. Against the dynamic schedule, largest
-  // first, on two threads: 0.92× the time at N = 4000, 1.00× at N = 859; a split balanced by
-  // the copies instead of their count: 1.00× and 1.03×; by the factors' blocks, or by work
-  // stealing from both ends, no clear gain (PERFORMANCE.md, "A numbered by slabs", "Contacts
-  // by pair and a barrier of our own"). Who solves a subdomain does not change the bits.
+  // Each thread first one contiguous run of by_position_ (⌈count / threads⌉ each, as an `omp
+  // for`'s static schedule): with A numbered by slabs, the subdomains of its own slab, whose r
+  // it reads and whose copies it sums in the loop after, mostly in its own cache. Then, done
+  // with its own, what is left of its neighbours' runs (team_work_ranges.hpp), from the ends
+  // nearest its slab. All closed by a TeamBarrier instead of an `omp for`'s (team_barrier.hpp).
+  // Against the static runs alone, on two threads: 0.98× the time at N = 859, 0.97× at 2000,
+  // 0.99× at 4000 (PERFORMANCE.md, "Taking the other thread's subdomains"); the static runs
+  // took 0.92× the time of the dynamic schedule, largest first, at N = 4000. Who solves a
+  // subdomain does not change the bits.
   const int count = static_cast<int>(by_position_.size());
   const int team = omp_get_num_threads(), thread = omp_get_thread_num();
   const int per_thread = (count + team - 1) / team;
   const int first = std::min(count, per_thread * thread), last = std::min(count, per_thread * (thread + 1));
-  for (int q = first; q < last; ++q) {
+  const auto solve = [this, &r](int q) {
     const int s = by_position_[static_cast<std::size_t>(q)];
     Subdomain& sub = *subdomains_[static_cast<std::size_t>(s)];
     const Eigen::Index offset = 6 * static_cast<Eigen::Index>(sub.first_copy);
@@ -456,6 +457,11 @@ bool NearContactPreconditioner::solve_subdomains_in_team(const Eigen::VectorXd& 
 #pragma omp critical(near_contact_failure)
       failed_subdomain_ = std::max(failed_subdomain_, s);
     }
+  };
+  if (team <= solve_runs_.capacity()) {
+    solve_runs_.run(first, last, team, thread, solve);
+  } else {
+    for (int q = first; q < last; ++q) solve(q);
   }
   solve_barrier_.wait(team);
   return failed_subdomain_ < 0;

@@ -48,6 +48,7 @@
 #include "block_triangular_solve.hpp"
 #include "cholmod_solve_workspace.hpp"
 #include "team_barrier.hpp"
+#include "team_work_ranges.hpp"
 #include "lubdyn/mobility/mobility_solver.hpp"
 #include "lubdyn/mobility/resistance_matrix.hpp"
 
@@ -79,7 +80,8 @@ class NearContactPreconditioner {
   bool apply_in_team(const Eigen::VectorXd& r, Eigen::VectorXd& z);
   /// The additive sum in two parts, for a caller that fuses the second into a loop of its own
   /// (cg_solver.cpp: into the dot product r·z, one barrier fewer): solve the subdomains (each
-  /// thread a run of them, then a barrier; false as apply_in_team), then z's rows [first, last) as the
+  /// thread a run of them, then what its neighbours have left of theirs, then a barrier;
+  /// false as apply_in_team), then z's rows [first, last) as the
   /// sums of their copies, by any thread, once the solves are done. Only when sums_copies().
   bool solve_subdomains_in_team(const Eigen::VectorXd& r);
   void sum_copies(int first_row, int last_row, double* z) const;
@@ -159,7 +161,8 @@ class NearContactPreconditioner {
   std::vector<std::unique_ptr<Subdomain>> subdomains_;
   std::vector<int> schedule_;          // subdomain indices, largest first (dynamic schedule)
   std::vector<int> by_position_;       // additive: subdomain indices by the mean block row of their copies
-  TeamBarrier solve_barrier_;          // closes the additive solves (solve_subdomains_in_team)
+  TeamWorkRanges solve_runs_;          // shares out the additive solves (solve_subdomains_in_team)
+  TeamBarrier solve_barrier_;          // closes them
   std::vector<std::size_t> coupled_;   // pair indices of A in P's pattern
   std::vector<char> in_pattern_;       // per pair of A
   std::vector<int> copy_particle_;     // per copy (block of some P_s): its particle's row of A
