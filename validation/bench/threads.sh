@@ -13,8 +13,21 @@ settings="${2:-cholmod cg_near_contact}"
 repeats="${3:-3}"
 mkdir -p out
 py=/usr/bin/python3
+# The machine's state, before and after each setting: lubdyn_thread_probe's private L1 work on
+# two threads over one thread (1.00 when both CPUs are free; 1.24 was seen here while one was
+# partly taken by the host, and the speed-ups then drop: PERFORMANCE.md, "Taking the other
+# thread's subdomains"). Skipped when the probe is not built (LUBDYN_PROBE: another path).
+probe="${LUBDYN_PROBE:-build/bench/lubdyn_thread_probe}"
+machine_check() {
+  [ -x "$probe" ] || return 0
+  "$probe" --benchmark_filter=PrivateWork --benchmark_format=json 2>/dev/null | $py -c "
+import json, sys
+t = {b['name'].split('/')[1]: b['real_time'] for b in json.load(sys.stdin)['benchmarks']}
+print(f'machine check ($1): private L1 work, 2 threads / 1 thread = {t[\"2\"] / t[\"1\"]:.2f}')"
+}
 printf "%-44s %14s %14s %8s\n" setting s_per_strain_1 s_per_strain_2 speedup
 for s in $settings; do
+  machine_check before
   if [ -f "$s" ]; then config="$s"; name=$(basename "$s" .json); else config="bench/configs/solver_$s.json"; name="$s"; fi
   ratios=()
   for r in $(seq "$repeats"); do
@@ -29,4 +42,5 @@ for s in $settings; do
     unset cost
   done
   $py -c "import statistics; print(f'{\"$name median of $repeats\":<74} {statistics.median([$(IFS=,; echo "${ratios[*]}")]):8.2f}')"
+  machine_check after
 done
