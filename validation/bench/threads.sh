@@ -23,7 +23,8 @@ machine_check() {
   "$probe" --benchmark_filter=PrivateWork --benchmark_format=json 2>/dev/null | $py -c "
 import json, sys
 t = {b['name'].split('/')[1]: b['real_time'] for b in json.load(sys.stdin)['benchmarks']}
-print(f'machine check ($1): private L1 work, 2 threads / 1 thread = {t[\"2\"] / t[\"1\"]:.2f}')"
+print(f'machine check ($1): private L1 work, 2 threads / 1 thread = {t[\"2\"] / t[\"1\"]:.2f}')" 2>/dev/null ||
+    echo "machine check ($1): lubdyn_thread_probe failed"  # a hint only: never stops the series
 }
 printf "%-44s %14s %14s %8s\n" setting s_per_strain_1 s_per_strain_2 speedup
 for s in $settings; do
