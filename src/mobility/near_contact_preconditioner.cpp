@@ -458,11 +458,7 @@ bool NearContactPreconditioner::solve_subdomains_in_team(const Eigen::VectorXd& 
       failed_subdomain_ = std::max(failed_subdomain_, s);
     }
   };
-  if (team > 1 && team <= solve_runs_.capacity()) {
-    solve_runs_.run(first, last, team, thread, solve);
-  } else {  // one thread (the plain loop), or a team larger than the room set at construction
-    for (int q = first; q < last; ++q) solve(q);
-  }
+  solve_runs_.run(first, last, team, thread, solve);
   solve_barrier_.wait(team);
   return failed_subdomain_ < 0;
 }
