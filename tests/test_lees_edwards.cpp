@@ -1,6 +1,11 @@
 // Lees–Edwards geometry (MODEL.md §5) and identity 8 of §9.
 #include <gtest/gtest.h>
 
+#include <bit>
+#include <cmath>
+#include <cstdint>
+#include <limits>
+
 #include "lubdyn/geometry/shear_box.hpp"
 #include "lubdyn/model/suspension_model.hpp"
 #include "lubdyn/simulation/initial_state.hpp"
@@ -10,6 +15,42 @@ namespace lubdyn {
 namespace {
 
 using geometry::ShearBox;
+
+// The inline rounding of the minimum image must be std::nearbyint bit for bit (to nearest,
+// halves to even, the sign of zero kept), and so std::round everywhere but at exact halves
+// (which no listed pair meets: shear_box.hpp), so that the trajectories do not depend on the
+// change from std::round: the halves and their neighbours one ulp away, signed zeros, the
+// 2^51 and 2^52 edges, infinities, NaN, and a million random doubles over all magnitudes.
+// Compared as bit patterns (exact).
+TEST(LeesEdwards, InlineRoundingIsNearbyintBitForBit) {
+  const auto bits = [](double v) { return std::bit_cast<std::uint64_t>(v); };
+  const auto check = [&](double v) {
+    const double r = geometry::nearest_integer(v);
+    EXPECT_EQ(bits(r), bits(std::nearbyint(v))) << "v = " << v;
+    if (std::abs(v - std::trunc(v)) != 0.5) {
+      EXPECT_EQ(bits(r), bits(std::round(v))) << "v = " << v;
+    }
+  };
+  const double two51 = 2251799813685248.0, two52 = 4503599627370496.0;
+  for (double v : {0.0, -0.0, 0.5, -0.5, 1.5, -1.5, 2.5, -2.5, 0.25, -0.25, 1e-300, -1e-300, two51, -two51,
+                   two51 - 0.5, -(two51 - 0.5), two51 + 1.0, two52, -two52, two52 + 2.0, 1e300, -1e300,
+                   std::numeric_limits<double>::infinity(), -std::numeric_limits<double>::infinity(),
+                   std::numeric_limits<double>::denorm_min()}) {
+    check(v);
+    check(std::nextafter(v, 0.0));
+    check(std::nextafter(v, 1e308));
+    check(std::nextafter(v, -1e308));
+  }
+  for (int k = -2000; k <= 2000; ++k) {
+    const double half = k + 0.5;
+    for (double v : {half, std::nextafter(half, -1e308), std::nextafter(half, 1e308)}) check(v);
+  }
+  EXPECT_TRUE(std::isnan(geometry::nearest_integer(std::numeric_limits<double>::quiet_NaN())));
+  std::mt19937_64 rng(7);
+  std::uniform_real_distribution<double> mantissa(-1.0, 1.0);
+  std::uniform_int_distribution<int> exponent(-60, 70);
+  for (int trial = 0; trial < 1000000; ++trial) check(std::ldexp(mantissa(rng), exponent(rng)));
+}
 
 // Image mapping: a particle one box up in y is seen shifted by +γL in x (mod L), so the
 // minimum image of d = (γL + a, L + b, c) is (a, b, c) for small a, b, c, at any strain.

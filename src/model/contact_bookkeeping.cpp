@@ -68,17 +68,17 @@ void SuspensionModel::update_kinematics(Contact& c, double strain, const double*
   const PairGeometry g = pair_geometry(c.i, c.j, x, strain);
   const Vec6 ua = solution_.segment<6>(6 * c.i);
   const Vec6 ub = solution_.segment<6>(6 * c.j);
-  c.normal = g.normal;
+  c.normal = g.normal();
   c.gap = g.gap;
   c.normal_force = parameters_.contact.hertz_normal_force_magnitude(g.gap);
   c.surface_velocity = physics::relative_surface_velocity(
-      g.normal, g.separation, ua.head<3>(), ub.head<3>(), geometry::imposed_rotation() + ua.tail<3>(),
+      c.normal, g.separation, ua.head<3>(), ub.head<3>(), geometry::imposed_rotation() + ua.tail<3>(),
       geometry::imposed_rotation() + ub.tail<3>());
 }
 
 void SuspensionModel::update_spring(Contact& c, const PairGeometry& g, double dstrain) const {
   const physics::SpringUpdate update = physics::update_tangential_spring(
-      parameters_.contact, c.spring, c.surface_velocity, c.normal_force, dstrain, g.normal);
+      parameters_.contact, c.spring, c.surface_velocity, c.normal_force, dstrain, g.normal());
   c.spring = update.spring;
   c.regime = update.regime;
 }

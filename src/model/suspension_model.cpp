@@ -93,13 +93,6 @@ Vec3 SuspensionModel::angular_velocity(int i) const {
   return geometry::imposed_rotation() + solution_.segment<3>(6 * i + 3);
 }
 
-SuspensionModel::PairGeometry SuspensionModel::pair_geometry(int i, int j, const double* x,
-                                                             double strain) const {
-  const Vec3 d = box_.minimum_image(position_of(x, j) - position_of(x, i), strain);
-  const double distance = d.norm();
-  return {d, d / distance, distance - 2.0};
-}
-
 void SuspensionModel::ensure_neighbour_list(double strain, const double* x) {
   const std::span<const double> positions(x, state_size());
   if (!neighbours_.needs_rebuild(positions, strain)) return;
@@ -132,19 +125,22 @@ double SuspensionModel::visit_pair_terms(std::size_t k, double strain, const dou
   const int i = neighbours_.pairs()[k].i, j = neighbours_.pairs()[k].j;
   const PairGeometry g = pair_geometry(i, j, x, strain);
   if (!(g.gap > -2.0)) return g.gap;  // coincident: the caller stops the assembly
-  if (g.gap <= parameters_.lubrication_cutoff) {
+  const bool lubricated = g.gap <= parameters_.lubrication_cutoff, touching = law.in_contact(g.gap);
+  if (!lubricated && !touching) return g.gap;
+  const Vec3 normal = g.normal();
+  if (lubricated) {
     const double h = gap_guard_.effective_gap(g.gap);
-    const physics::LubricationBlocks blocks = physics::lubrication_resistance(g.normal, h);
-    sink.lubrication(blocks, physics::lubrication_strain_forces(g.normal, h, geometry::imposed_strain_rate()), h,
+    const physics::LubricationBlocks blocks = physics::lubrication_resistance(normal, h);
+    sink.lubrication(blocks, physics::lubrication_strain_forces(normal, h, geometry::imposed_strain_rate()), h,
                      gap_guard_.floored(g.gap));
   }
-  if (law.in_contact(g.gap)) {
+  if (touching) {
     // Hertz (2.6): −k_n(2ε−h)^{3/2} n on α, the opposite on β.
-    sink.normal_force(law.hertz_normal_force_on_alpha(g.normal, g.gap));
+    sink.normal_force(law.hertz_normal_force_on_alpha(normal, g.gap));
     if (const Contact* c = contact_of_pair_[k]) {
       // Friction (2.10): +k_t ξ on α, −k_t ξ on β, torque n × k_t ξ on both.
       const Vec3 friction = law.tangential_stiffness * c->spring;
-      sink.spring_force(friction, g.normal.cross(friction));
+      sink.spring_force(friction, normal.cross(friction));
     }
   }
   return g.gap;

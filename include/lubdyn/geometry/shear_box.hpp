@@ -11,6 +11,21 @@
 
 namespace lubdyn::geometry {
 
+/// The nearest integer to v, inline: the x86-64 baseline has no rounding instruction, so
+/// std::round is a library call, and the minimum image below makes three per pair
+/// (PERFORMANCE.md, "Pair geometry without library calls"). Adding and subtracting 1.5·2^52
+/// leaves v rounded to an integer in the default rounding mode, in two additions. It is
+/// std::round except at exact halves, which it rounds to even: there the two images are
+/// equally near, L/2 apart in that direction, so no pair within the lubrication or neighbour
+/// range (< L/2) ever meets one. So it is std::nearbyint, which |v| ≥ 2^51 (beyond the trick's
+/// reach, never met in a box), infinities and NaN are left to.
+inline double nearest_integer(double v) {
+  constexpr double shift = 6755399441055744.0;  // 1.5 · 2^52
+  if (!(std::abs(v) < 2251799813685248.0)) return std::nearbyint(v);  // 2^51
+  const double rounded = (v + shift) - shift;
+  return std::copysign(rounded, v);  // −0.3 gives −0, as std::round does
+}
+
 class ShearBox {
  public:
   /// Unbounded simple shear: no periodic images (pair collisions).
@@ -25,11 +40,14 @@ class ShearBox {
   /// Minimum image of d = r_β − r_α at strain γ (MODEL.md §5, applied in this order).
   Vec3 minimum_image(Vec3 d, double strain) const {
     if (!periodic_) return d;
-    const double k = std::round(d.y() / length_);
+    // Multiplied by 1/L rather than divided by L (a division's latency, three on the chain of
+    // every pair): the integers can differ only within an ulp of a half, where the component
+    // is ±L/2 (the note on nearest_integer).
+    const double k = nearest_integer(d.y() * inverse_length_);
     d.x() -= k * strain * length_;
     d.y() -= k * length_;
-    d.x() -= length_ * std::round(d.x() / length_);
-    d.z() -= length_ * std::round(d.z() / length_);
+    d.x() -= length_ * nearest_integer(d.x() * inverse_length_);
+    d.z() -= length_ * nearest_integer(d.z() * inverse_length_);
     return d;
   }
 
@@ -49,8 +67,10 @@ class ShearBox {
   }
 
  private:
-  ShearBox(double length, bool periodic) : length_(length), periodic_(periodic) {}
+  ShearBox(double length, bool periodic)
+      : length_(length), inverse_length_(periodic ? 1.0 / length : 0.0), periodic_(periodic) {}
   double length_;
+  double inverse_length_;
   bool periodic_;
 };
 

@@ -162,10 +162,19 @@ class SuspensionModel final : public integrators::DynamicsModel {
  private:
   struct PairGeometry {
     Vec3 separation;  // minimum image r_β − r_α
-    Vec3 normal;
+    double distance;
     double gap;
+    /// The unit normal α → β. Computed where it is used, not with the gap: most listed pairs
+    /// lie beyond lubrication and contact, and need their gap alone.
+    Vec3 normal() const { return separation / distance; }
   };
-  PairGeometry pair_geometry(int i, int j, const double* x, double strain) const;
+  /// Inline: the assembly and every step-boundary pass call it once per listed pair.
+  PairGeometry pair_geometry(int i, int j, const double* x, double strain) const {
+    const Vec3 d = box_.minimum_image(Vec3(x[3 * j] - x[3 * i], x[3 * j + 1] - x[3 * i + 1], x[3 * j + 2] - x[3 * i + 2]),
+                                      strain);
+    const double distance = d.norm();
+    return {d, distance, distance - 2.0};
+  }
   /// Gap, normal, |F_n| and ΔU_t of contact c at (strain, x) from the latest solve.
   void update_kinematics(Contact& c, double strain, const double* x) const;
   void ensure_neighbour_list(double strain, const double* x);
