@@ -9,6 +9,11 @@
 
 #include "lubdyn/geometry/vec3.hpp"
 
+// nearest_integer below relies on IEEE additions, which -ffast-math may reassociate away.
+#ifdef __FAST_MATH__
+#error "lubdyn needs IEEE arithmetic (geometry::nearest_integer): do not build with -ffast-math or -Ofast"
+#endif
+
 namespace lubdyn::geometry {
 
 /// The nearest integer to v, inline: the x86-64 baseline has no rounding instruction, so
@@ -17,8 +22,9 @@ namespace lubdyn::geometry {
 /// leaves v rounded to an integer in the default rounding mode, in two additions. It is
 /// std::round except at exact halves, which it rounds to even: there the two images are
 /// equally near, L/2 apart in that direction, so no pair within the lubrication or neighbour
-/// range (< L/2) ever meets one. So it is std::nearbyint, which |v| ≥ 2^51 (beyond the trick's
-/// reach, never met in a box), infinities and NaN are left to.
+/// range (< L/2) ever meets one. It equals std::nearbyint for every double (tested bit for
+/// bit); |v| ≥ 2^51 (beyond the trick's reach, never met in a box), infinities and NaN are
+/// handed to std::nearbyint itself.
 inline double nearest_integer(double v) {
   constexpr double shift = 6755399441055744.0;  // 1.5 · 2^52
   if (!(std::abs(v) < 2251799813685248.0)) return std::nearbyint(v);  // 2^51
