@@ -43,6 +43,9 @@ BENCHMARK(BM_TeamBarrierTimes1000)->Unit(benchmark::kMicrosecond)->UseRealTime()
 
 // kRounds round trips of one cache line: each thread waits for the other's write to a shared
 // counter, then writes it back (acquire/release), so every round moves the line there and back.
+// On the 2-core VMs measured: 0.11-0.12 us per round trip while the host ran the two vCPUs on
+// cores sharing a cache, 0.40-0.50 us while it placed them apart, and the two-thread CG then
+// took ~1.25x its time at N = 859 (PERFORMANCE.md, "Where the host puts the two CPUs").
 void BM_CacheLineRoundTripTimes1000(benchmark::State& state) {
   int team = 0;
 #pragma omp parallel num_threads(2)
