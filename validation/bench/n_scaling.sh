@@ -9,13 +9,15 @@
 # a shared machine out). A state already in OUT is reused (so that settings
 # measured at different times see the same states). Usage (repository root, after building):
 #   bash validation/bench/n_scaling.sh [OUT=out/n_scaling] ["250 500 859 2000 4000"] ["SETTING ..."]
+# (LUBDYN=path: another build, e.g. to interleave the series of two builds, each into its own
+# OUT with copies of the same states.)
 # SETTING: near_contact_1e-6 near_contact_1e-10 near_contact_1e-6_subdomains100
 # near_contact_1e-6_subdomains100_multiplicative block_jacobi_1e-6 cholmod (default: all).
 set -euo pipefail
 out="${1:-out/n_scaling}"
 sizes="${2:-250 500 859 2000 4000}"
 settings="${3:-near_contact_1e-6 near_contact_1e-10 near_contact_1e-6_subdomains100 near_contact_1e-6_subdomains100_multiplicative block_jacobi_1e-6 cholmod}"
-lubdyn="$PWD/build/src/lubdyn"
+lubdyn="${LUBDYN:-$PWD/build/src/lubdyn}"
 py=/usr/bin/python3
 mkdir -p "$out"
 table="$out/n_scaling.csv"
