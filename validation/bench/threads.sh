@@ -15,7 +15,7 @@ mkdir -p out
 py=/usr/bin/python3
 # The machine's state, before and after each setting, from lubdyn_thread_probe: the round trip
 # of one cache line between the two threads (0.11-0.12 us here when the host ran the two vCPUs
-# on cores that share a cache, 0.40-0.48 us when it placed them apart; the two-thread runs then
+# on cores that share a cache, 0.40-0.50 us when it placed them apart; the two-thread runs then
 # take ~1.25x their time: PERFORMANCE.md, "Where the host puts the two CPUs"), and private L1
 # work on two threads over one (1.00 when both CPUs are free; 1.24 was seen while one was partly
 # taken by the host: "Taking the other thread's subdomains"). Skipped when the probe is not
