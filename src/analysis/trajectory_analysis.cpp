@@ -111,8 +111,7 @@ RunAnalysis analyze_trajectory(const io::H5mdReader& reader, const AnalysisOptio
     }
     if (pairs) {
       for (const auto& p : geometry::cell_search_pairs(box, x, strain, o.pair_r_max)) {
-        const Vec3 d = box.minimum_image(Vec3(x[3 * p.j] - x[3 * p.i], x[3 * p.j + 1] - x[3 * p.i + 1],
-                                              x[3 * p.j + 2] - x[3 * p.i + 2]), strain);
+        const Vec3 d = box.minimum_image(position_of(x.data(), p.j) - position_of(x.data(), p.i), strain);
         const double dist = d.norm();
         const double theta = std::acos(std::clamp(d.dot(axis) / dist, -1.0, 1.0)) * 180.0 / kPi;
         // Both orientations of the pair: θ and 180° − θ.
@@ -150,7 +149,7 @@ RunAnalysis analyze_trajectory(const io::H5mdReader& reader, const AnalysisOptio
       const io::ContactFrame c = reader.contacts(k);
       for (std::size_t m = 0; m < c.gaps.size(); ++m) {
         const auto i = c.pairs[2 * m], j = c.pairs[2 * m + 1];
-        const Vec3 d = box.minimum_image(Vec3(x[3 * j] - x[3 * i], x[3 * j + 1] - x[3 * i + 1], x[3 * j + 2] - x[3 * i + 2]), strain);
+        const Vec3 d = box.minimum_image(position_of(x.data(), j) - position_of(x.data(), i), strain);
         double theta = std::atan2(d.y(), d.x()) * 180.0 / kPi;
         if (theta < 0) theta += 180.0;  // r_αβ and r_βα are the same contact
         const double slip_speed = Vec3(c.surface_velocities[3 * m], c.surface_velocities[3 * m + 1],

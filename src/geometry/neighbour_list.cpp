@@ -7,10 +7,6 @@
 namespace lubdyn::geometry {
 namespace {
 
-Vec3 position_of(std::span<const double> positions, int i) {
-  return Vec3(positions[3 * i], positions[3 * i + 1], positions[3 * i + 2]);
-}
-
 int floor_div(int a, int b) { return (a >= 0) ? a / b : -((-a + b - 1) / b); }
 int positive_mod(int a, int b) { return ((a % b) + b) % b; }
 
@@ -43,7 +39,7 @@ std::vector<NeighbourPair> brute_force_pairs(const ShearBox& box, std::span<cons
   const double cutoff2 = cutoff * cutoff;
   for (int i = 0; i < n; ++i)
     for (int j = i + 1; j < n; ++j) {
-      const Vec3 d = box.minimum_image(position_of(positions, j) - position_of(positions, i), strain);
+      const Vec3 d = box.minimum_image(position_of(positions.data(), j) - position_of(positions.data(), i), strain);
       if (d.squaredNorm() < cutoff2) pairs.push_back({i, j});
     }
   return pairs;
@@ -73,7 +69,7 @@ std::vector<NeighbourPair> cell_search_pairs(const ShearBox& box, std::span<cons
   const int cell_count = cells_per_side * cells_per_side * cells_per_side;
   std::vector<int> head(cell_count, -1), next(n, -1);
   for (int i = 0; i < n; ++i) {
-    wrapped[i] = box.wrap(position_of(positions, i), strain);
+    wrapped[i] = box.wrap(position_of(positions.data(), i), strain);
     const int c = cell_index(clamp_cell(wrapped[i].x()), clamp_cell(wrapped[i].y()),
                              clamp_cell(wrapped[i].z()));
     cell_of[i] = c;
@@ -106,11 +102,11 @@ std::vector<NeighbourPair> cell_search_pairs(const ShearBox& box, std::span<cons
     std::sort(candidate_cells.begin(), candidate_cells.end());
     candidate_cells.erase(std::unique(candidate_cells.begin(), candidate_cells.end()),
                           candidate_cells.end());
-    const Vec3 ri = position_of(positions, i);
+    const Vec3 ri = position_of(positions.data(), i);
     for (int c : candidate_cells)
       for (int j = head[c]; j >= 0; j = next[j]) {
         if (j <= i) continue;
-        const Vec3 d = box.minimum_image(position_of(positions, j) - ri, strain);
+        const Vec3 d = box.minimum_image(position_of(positions.data(), j) - ri, strain);
         if (d.squaredNorm() < cutoff2) pairs.push_back({i, j});
       }
   }

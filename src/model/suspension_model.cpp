@@ -17,8 +17,6 @@
 namespace lubdyn::model {
 namespace {
 
-Vec3 position_of(const double* x, int i) { return Vec3(x[3 * i], x[3 * i + 1], x[3 * i + 2]); }
-
 // What SuspensionModel::visit_pair_terms hands on, written into A and the right-hand side
 // (rows of A's numbering, resistance_matrix.hpp). Scan: SuspensionModel::PairScan.
 

@@ -170,8 +170,7 @@ class SuspensionModel final : public integrators::DynamicsModel {
   };
   /// Inline: the assembly and every step-boundary pass call it once per listed pair.
   PairGeometry pair_geometry(int i, int j, const double* x, double strain) const {
-    const Vec3 d = box_.minimum_image(Vec3(x[3 * j] - x[3 * i], x[3 * j + 1] - x[3 * i + 1], x[3 * j + 2] - x[3 * i + 2]),
-                                      strain);
+    const Vec3 d = box_.minimum_image(position_of(x, j) - position_of(x, i), strain);
     const double distance = d.norm();
     return {d, distance, distance - 2.0};
   }
