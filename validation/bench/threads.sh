@@ -25,9 +25,9 @@ machine_check() {
   [ -x "$probe" ] || return 0
   "$probe" --benchmark_filter='PrivateWork|RoundTrip' --benchmark_format=json 2>/dev/null | $py -c "
 import json, sys
-t = {b['name'].split('/')[0] + '/' + b['name'].split('/')[1]: b['real_time'] for b in json.load(sys.stdin)['benchmarks']}
+t = {b['name']: b['real_time'] for b in json.load(sys.stdin)['benchmarks']}
 trip = t['BM_CacheLineRoundTripTimes1000/real_time'] / 1000  # us per round trip
-work = t['BM_PrivateWorkPerThread/2'] / t['BM_PrivateWorkPerThread/1']
+work = t['BM_PrivateWorkPerThread/2/real_time'] / t['BM_PrivateWorkPerThread/1/real_time']
 print(f'machine check ($1): cache-line round trip {trip:.2f} us, private L1 work 2 threads / 1 thread = {work:.2f}')" 2>/dev/null ||
     echo "machine check ($1): lubdyn_thread_probe failed"  # a hint only: never stops the series
 }
