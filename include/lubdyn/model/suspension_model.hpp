@@ -40,8 +40,11 @@ struct ModelParameters {
   EventSet events = EventSet::contacts_and_cutoff;
 };
 
-/// A pair in contact (h ≤ 2ε at the last step boundary) and its spring.
-struct Contact {
+/// A pair in contact (h ≤ 2ε at the last step boundary) and its spring. On cache lines of its
+/// own: the step-boundary passes write each contact from the thread of its pair's first row,
+/// and contacts of the two threads sharing a line made that line pass between the cores at
+/// every write (PERFORMANCE.md, "Where a two-thread step goes").
+struct alignas(64) Contact {
   int i = 0, j = 0;
   Vec3 spring = Vec3::Zero();  // ξ_αβ
   physics::FrictionRegime regime = physics::FrictionRegime::none;
