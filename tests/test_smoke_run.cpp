@@ -37,6 +37,25 @@ TEST(SmokeRun, HundredParticlesOneStrainUnit) {
   EXPECT_GT(nc, 0.0);  // at φ = 0.3 pairs do touch within one strain
   EXPECT_GT(summary.at("strain_per_second").get<double>(), 0.0);
 
+  // time_breakdown: where this process's wall seconds went. Each part is timed over intervals
+  // of its own inside the run's wall time, none nested in another, so no part is negative and
+  // together they cannot exceed the wall time: a part timed twice (the neighbour list inside
+  // the assembly, say, or a frame's solve counted as output) pushes "other", the wall time
+  // left over, below zero. The solves and the assembly take time in any run.
+  const auto& breakdown = summary.at("time_breakdown");
+  const double wall = breakdown.at("segment_wall_seconds").get<double>();
+  EXPECT_DOUBLE_EQ(wall, summary.at("wall_seconds").get<double>());  // a fresh run: one segment
+  double parts = 0.0;
+  for (const char* part : {"setup", "neighbour_list", "assembly", "mobility_solve", "contacts", "output"}) {
+    const double seconds = breakdown.at(part).get<double>();
+    EXPECT_GE(seconds, 0.0) << part;
+    parts += seconds;
+  }
+  EXPECT_GT(breakdown.at("mobility_solve").get<double>(), 0.0);
+  EXPECT_GT(breakdown.at("assembly").get<double>(), 0.0);
+  EXPECT_GE(breakdown.at("other").get<double>(), -1e-9 * wall);
+  EXPECT_NEAR(parts + breakdown.at("other").get<double>(), wall, 1e-9 * wall);
+
   const hid_t file = H5Fopen((dir / "out" / "trajectory.h5").c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
   ASSERT_GE(file, 0);
   const hid_t set = H5Dopen2(file, "/particles/all/position/value", H5P_DEFAULT);

@@ -15,6 +15,7 @@
 #include <algorithm>
 
 #include "lubdyn/model/suspension_model.hpp"
+#include "scoped_seconds.hpp"
 
 namespace lubdyn::model {
 
@@ -54,6 +55,7 @@ void SuspensionModel::for_each_pair_by_rows(Body body) {
 
 void SuspensionModel::begin_step(double strain, const double* x, double* dxdt) {
   evaluate(strain, x, dxdt);  // its assembly refreshed the index
+  const ScopedSeconds timed(times_.contacts);
   sync_event_slots();
   if (all_contacts_indexed()) {
     for_each_pair_by_rows([&](std::size_t k, int) {
@@ -88,6 +90,7 @@ void SuspensionModel::end_step(double strain_old, double strain_new, const doubl
   const auto& law = parameters_.contact;
   // The list for the onsets at x_new first (the spring update does not depend on it).
   ensure_neighbour_list(strain_new, x_new);
+  const ScopedSeconds timed(times_.contacts);
   refresh_contact_index();
   const auto& pairs = neighbours_.pairs();
   if (!all_contacts_indexed()) {

@@ -1,4 +1,5 @@
 #include "lubdyn/model/suspension_model.hpp"
+#include "scoped_seconds.hpp"
 
 #include <omp.h>
 
@@ -92,6 +93,7 @@ Vec3 SuspensionModel::angular_velocity(int i) const {
 }
 
 void SuspensionModel::ensure_neighbour_list(double strain, const double* x) {
+  const ScopedSeconds timed(times_.neighbour_list);
   const std::span<const double> positions(x, state_size());
   if (!neighbours_.needs_rebuild(positions, strain)) return;
   neighbours_.build(box_, positions, strain);
@@ -156,6 +158,7 @@ void SuspensionModel::assemble(double strain, const double* x) {
                                " at strain " + std::to_string(strain),
                            {static_cast<int>(k / 3)});
   ensure_neighbour_list(strain, x);
+  const ScopedSeconds timed(times_.assembly);
   refresh_contact_index();  // the springs, by pair (contact_bookkeeping.cpp)
   const auto& pairs = neighbours_.pairs();
   PairScan total;
@@ -263,6 +266,7 @@ void SuspensionModel::assemble_by_slabs(double strain, const double* x, PairScan
 }
 
 void SuspensionModel::solve_mobility(double strain) {
+  const ScopedSeconds timed(times_.mobility_solve);
   mobility::SolveStats stats;
   // First guess for CG (the direct solvers ignore it): the last two solutions extrapolated
   // linearly in strain to this one, when this solve lies ahead of them by at most twice their

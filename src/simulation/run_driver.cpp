@@ -77,11 +77,14 @@ class RunDriver {
       prepare_from_checkpoint();
     else
       prepare_fresh();
+    setup_seconds_ = seconds_since(wall_start);
+    model_times_at_setup_ = model_->times();
     SignalGuard signals;
     loop(wall_start);
     const double wall = seconds_since(wall_start);
+    const nlohmann::json breakdown = time_breakdown(wall);  // before the last checkpoint, as `wall`
     write_checkpoint(wall);
-    return finish(wall);
+    return finish(wall, breakdown);
   }
 
  private:
@@ -259,7 +262,7 @@ class RunDriver {
       }
       reporter.update(progress_.strain - start_strain_, phase_text());
     }
-    writer_->flush();
+    timed_output([&] { writer_->flush(); });
     reporter.finish(progress_.strain - start_strain_, "done");
   }
 
@@ -373,7 +376,7 @@ class RunDriver {
       frame.contact_surface_velocities = slips;
       frame.contact_gaps = gaps;
     }
-    writer_->write_frame(frame);
+    timed_output([&] { writer_->write_frame(frame); });
     progress_.frames = writer_->frames();
   }
 
@@ -392,7 +395,7 @@ class RunDriver {
   }
 
   void write_checkpoint(double wall, const char* name = "checkpoint.h5") {
-    writer_->flush();
+    timed_output([&] { writer_->flush(); });
     io::Checkpoint c;
     c.meta = {{"lubdyn_version", kVersion},
               {"config", config_.resolved},
@@ -408,12 +411,40 @@ class RunDriver {
     c.positions.assign(state_->data(), state_->data() + state_->size());
     c.model = model_->snapshot();
     c.integrator = integrator_->snapshot();
-    io::write_checkpoint(path(name), c);
+    timed_output([&] { io::write_checkpoint(path(name), c); });
     // What the checkpoint does not hold must not steer the next solves either.
     model_->forget_solver_history();
   }
 
-  nlohmann::json finish(double wall) {
+  template <typename Work>
+  void timed_output(Work&& work) {
+    const auto start = std::chrono::steady_clock::now();
+    work();
+    output_seconds_ += seconds_since(start);
+  }
+
+  /// Where this process's wall seconds went (not earlier segments of a resumed run): setup
+  /// (placement or the checkpoint read, and what the model did meanwhile), the model's parts
+  /// after it (ModelTimes), the trajectory and checkpoint writes, and the rest (the
+  /// integrator's own updates, CVODE's event functions, the frames' contact lists, this loop).
+  nlohmann::json time_breakdown(double wall) const {
+    const model::ModelTimes& t = model_->times();
+    const model::ModelTimes& s = model_times_at_setup_;
+    const nlohmann::json parts = {{"setup", setup_seconds_},
+                                  {"neighbour_list", t.neighbour_list - s.neighbour_list},
+                                  {"assembly", t.assembly - s.assembly},
+                                  {"mobility_solve", t.mobility_solve - s.mobility_solve},
+                                  {"contacts", t.contacts - s.contacts},
+                                  {"output", output_seconds_}};
+    double named = 0.0;
+    for (const auto& [key, seconds] : parts.items()) named += seconds.get<double>();
+    nlohmann::json breakdown = parts;
+    breakdown["other"] = wall - named;
+    breakdown["segment_wall_seconds"] = wall;
+    return breakdown;
+  }
+
+  nlohmann::json finish(double wall, const nlohmann::json& breakdown) {
     const auto& counters = model_->counters();
     const double total_wall = progress_.wall_before + wall;
     const double simulated = progress_.strain - start_strain_;
@@ -455,6 +486,7 @@ class RunDriver {
         {"wall_seconds", total_wall},
         {"strain_per_second", simulated / total_wall},
         {"seconds_per_strain", total_wall / simulated},
+        {"time_breakdown", breakdown},
     };
     io::write_json_atomically(path("summary.json"), summary);
     return summary;
@@ -474,6 +506,8 @@ class RunDriver {
   int particles_ = 0;
   double volume_fraction_ = 0.0, placement_radius_ = 1.0, initial_min_gap_ = 0.0, start_strain_ = 0.0;
   int overlap_sweeps_ = 0;
+  double setup_seconds_ = 0.0, output_seconds_ = 0.0;  // time_breakdown
+  model::ModelTimes model_times_at_setup_;
 };
 
 }  // namespace

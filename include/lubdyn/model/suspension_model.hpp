@@ -66,6 +66,15 @@ struct ModelCounters {
   std::int64_t preconditioner_factorizations = 0;  // near-contact CG
 };
 
+/// Wall seconds of the model's work since it was made (this process only; not checkpointed),
+/// by part: what `summary.json`'s `time_breakdown` reports.
+struct ModelTimes {
+  double neighbour_list = 0.0;  // the list's displacement checks and rebuilds, A's pattern
+  double assembly = 0.0;        // A and the right-hand side (MODEL.md §2–4)
+  double mobility_solve = 0.0;  // the solve for the velocities, with its first guess
+  double contacts = 0.0;        // step boundaries: kinematics, springs, onsets and losses (§4)
+};
+
 /// Everything of the model's state that is not in the integrator state (checkpoints).
 struct ModelSnapshot {
   struct ContactRecord {
@@ -161,6 +170,7 @@ class SuspensionModel final : public integrators::DynamicsModel {
   /// (strain, x) from the most recent solve (call velocities() at that state first).
   std::vector<Contact> contact_list(double strain, const double* x) const;
   const ModelCounters& counters() const { return counters_; }
+  const ModelTimes& times() const { return times_; }
 
  private:
   struct PairGeometry {
@@ -263,6 +273,7 @@ class SuspensionModel final : public integrators::DynamicsModel {
   std::pair<int, int> min_gap_pair_{-1, -1};
   std::unique_ptr<mobility::MobilitySolver> fallback_solver_;  // CHOLMOD when CG fails
   ModelCounters counters_;
+  ModelTimes times_;
   static constexpr std::uint64_t kFreeSlot = ~std::uint64_t{0};
   std::vector<std::uint64_t> slot_pair_;                 // pair key per slot, or kFreeSlot
   std::unordered_map<std::uint64_t, int> slot_of_pair_;
