@@ -39,9 +39,10 @@ TEST(SmokeRun, HundredParticlesOneStrainUnit) {
 
   // time_breakdown: where this process's wall seconds went. Each part is timed over intervals
   // of its own inside the run's wall time, none nested in another, so no part is negative and
-  // together they cannot exceed the wall time: a part timed twice (the neighbour list inside
-  // the assembly, say, or a frame's solve counted as output) pushes "other", the wall time
-  // left over, below zero. The solves and the assembly take time in any run.
+  // together they cannot exceed the wall time. Time counted twice shows as an "other" (the wall
+  // time left over) below zero once it is more than what is left over: timing evaluate() a
+  // second time as contacts gave −6.6 s. The solves and the assembly take time in any run; the
+  // last check says the listed parts are all there are.
   const auto& breakdown = summary.at("time_breakdown");
   const double wall = breakdown.at("segment_wall_seconds").get<double>();
   EXPECT_DOUBLE_EQ(wall, summary.at("wall_seconds").get<double>());  // a fresh run: one segment
