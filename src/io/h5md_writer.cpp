@@ -1,6 +1,7 @@
 // H5MD 1.1 writer on the HDF5 C API (h5md.nongnu.org). Every time-dependent element is a
-// group {step, time, value} with an unlimited first dimension, chunked one frame per chunk
-// and deflate-compressed. The Lees–Edwards cell is written as a triclinic edge matrix per
+// group {step, time, value} with an unlimited first dimension; per-frame arrays are chunked
+// one frame per chunk and deflate-compressed, scalars and the contact tables many rows per
+// chunk, uncompressed (Series). The Lees–Edwards cell is written as a triclinic edge matrix per
 // frame plus the offset γL as its own observable (as ESPResSo does). After each frame the
 // file is flushed and the attribute /h5md/lubdyn_committed_frames updated: a reader of a
 // file whose writer was killed trusts that count (the frame in flight may be incomplete).
@@ -34,13 +35,18 @@ class Series {
     max[0] = H5S_UNLIMITED;
     hsize_t row = 1;
     for (auto d : inner) row *= d;
-    // Per-frame arrays (N × 3) get one frame per chunk; scalars and short table rows
-    // (contacts) many rows per chunk.
-    chunk[0] = row > 16 ? 1 : 1024;
+    // Per-frame arrays (N × 3) get one frame per chunk, compressed: each chunk is written once.
+    // Scalars and short table rows (contacts) many rows per chunk, uncompressed: a chunk then
+    // takes its rows in place, one frame after another. Compressed, it was recompressed and
+    // moved at every frame, and a SIGKILL during that left the rows of earlier, committed frames
+    // unreadable ("inflate() failed"), so that --resume failed (Restart.*Sigkill* tests, ~1 run
+    // in 12).
+    const bool frame_per_chunk = row > 16;
+    chunk[0] = frame_per_chunk ? 1 : 1024;
     Handle space(H5Screate_simple(static_cast<int>(dims_.size()), dims_.data(), max.data()));
     Handle plist(H5Pcreate(H5P_DATASET_CREATE));
     check(H5Pset_chunk(plist, static_cast<int>(chunk.size()), chunk.data()), "set_chunk");
-    if (!inner.empty()) {
+    if (frame_per_chunk) {
       H5Pset_shuffle(plist);
       H5Pset_deflate(plist, 1);
     }
