@@ -108,6 +108,39 @@ class Restart : public ::testing::Test {
 };
 fs::path Restart::base_;
 
+// What a SIGKILL mid-frame may leave: a chunk that takes rows frame after frame must take them
+// in place, uncompressed, or rewriting it moves the rows of committed frames with it and a kill
+// during the rewrite loses them (--resume then failed with "set_extent failed" in ~1 run of the
+// Sigkill tests in 12); per-frame arrays, one chunk per frame written once, may be compressed.
+// Checked on the trajectory of the suite's uninterrupted run (contacts output on): fails when
+// the contact tables or the scalar series are deflated again.
+TEST_F(Restart, RowsOfCommittedFramesAreNeverRewrittenCompressed) {
+  const hid_t file = H5Fopen((base_ / "uninterrupted" / "trajectory.h5").c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
+  ASSERT_GE(file, 0);
+  const auto filters_and_rows_per_chunk = [file](const char* name) {
+    const hid_t set = H5Dopen2(file, name, H5P_DEFAULT);
+    EXPECT_GE(set, 0) << name;
+    const hid_t plist = H5Dget_create_plist(set);
+    hsize_t chunk[3] = {0, 0, 0};
+    H5Pget_chunk(plist, 3, chunk);
+    const int filters = H5Pget_nfilters(plist);
+    H5Pclose(plist);
+    H5Dclose(set);
+    return std::pair<int, hsize_t>(filters, chunk[0]);
+  };
+  for (const char* many_rows : {"/contacts/pair", "/contacts/spring", "/contacts/surface_velocity", "/contacts/gap",
+                                "/contacts/first/value", "/observables/contacts_per_particle/value",
+                                "/particles/all/position/time", "/particles/all/box/edges/value"}) {
+    const auto [filters, rows] = filters_and_rows_per_chunk(many_rows);
+    EXPECT_GT(rows, 1u) << many_rows;
+    EXPECT_EQ(filters, 0) << many_rows << ": a chunk of many rows must not be compressed";
+  }
+  const auto [filters, rows] = filters_and_rows_per_chunk("/particles/all/position/value");
+  EXPECT_EQ(rows, 1u);  // one frame per chunk: compressed, and written once
+  EXPECT_GT(filters, 0);
+  H5Fclose(file);
+}
+
 TEST_F(Restart, SigkillThenResumeIsBitwiseIdentical) {
   const fs::path out = base_ / "killed";
   testing::write_text(base_ / "k.json", config_for(out, {{"kind", "ab4"}, {"dt", 2e-4}}).dump());
