@@ -15,7 +15,7 @@
 #include <algorithm>
 
 #include "lubdyn/model/suspension_model.hpp"
-#include "scoped_seconds.hpp"
+#include "lubdyn/model/scoped_seconds.hpp"
 
 namespace lubdyn::model {
 

@@ -1,5 +1,5 @@
 #include "lubdyn/model/suspension_model.hpp"
-#include "scoped_seconds.hpp"
+#include "lubdyn/model/scoped_seconds.hpp"
 
 #include <omp.h>
 

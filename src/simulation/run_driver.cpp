@@ -11,6 +11,7 @@
 #include "lubdyn/io/checkpoint.hpp"
 #include "lubdyn/io/output_files.hpp"
 #include "lubdyn/io/trajectory_writer.hpp"
+#include "lubdyn/model/scoped_seconds.hpp"
 #include "lubdyn/model/suspension_model.hpp"
 #include "lubdyn/simulation/initial_state.hpp"
 #include "lubdyn/simulation/integrator_factory.hpp"
@@ -418,9 +419,8 @@ class RunDriver {
 
   template <typename Work>
   void timed_output(Work&& work) {
-    const auto start = std::chrono::steady_clock::now();
+    const model::ScopedSeconds timed(output_seconds_);
     work();
-    output_seconds_ += seconds_since(start);
   }
 
   /// Where this process's wall seconds went (not earlier segments of a resumed run): setup

@@ -1,6 +1,7 @@
 #pragma once
-// Adds the wall seconds of a scope to a total (ModelTimes, summary.json's time_breakdown). A
-// steady_clock read costs ~25 ns here (vDSO); a step makes about ten. Private to src/model.
+// Adds the wall seconds of a scope to a total: the model's parts (ModelTimes) and the run
+// driver's output, for summary.json's time_breakdown. A steady_clock read costs ~25 ns here
+// (vDSO); a step makes about ten.
 #include <chrono>
 
 namespace lubdyn::model {
