@@ -1,7 +1,6 @@
 #!/usr/bin/env bash
 # Where one and two threads spend a run: for each of PAIRS pairs, lubdyn_thread_probe's
-# cache-line round trip (0.11-0.18 us when the host runs the two vCPUs near each other,
-# 0.45-0.55 us apart: PERFORMANCE.md, "Where the host puts the two CPUs"), then a one-thread
+# cache-line round trip (machine_check.sh), then a one-thread
 # and a two-thread `lubdyn run` of CONFIG, each printed with its seconds per strain and
 # summary.json's time_breakdown (seconds by part).
 # Usage (repository root, after scripts/build.sh):
@@ -10,11 +9,10 @@ set -euo pipefail
 lubdyn="${1:-build/src/lubdyn}"
 config="${2:-bench/configs/solver_cg_near_contact_subdomains100.json}"
 pairs="${3:-6}"
-probe="${LUBDYN_PROBE:-build/bench/lubdyn_thread_probe}"
+source "$(dirname "$0")/machine_check.sh"
 mkdir -p out
 for p in $(seq "$pairs"); do
-  trip=$("$probe" --benchmark_filter=RoundTrip --benchmark_format=json 2>/dev/null |
-    /usr/bin/python3 -c "import json,sys; print('%.2f' % (json.load(sys.stdin)['benchmarks'][0]['real_time']/1000))" || echo "?")
+  trip=$(round_trip_us)
   for t in 1 2; do
     "$lubdyn" run "$config" --force --quiet --threads "$t" --out "out/breakdown-$t"
     /usr/bin/python3 -c "
