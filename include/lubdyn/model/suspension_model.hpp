@@ -181,9 +181,13 @@ class SuspensionModel final : public integrators::DynamicsModel {
     /// lie beyond lubrication and contact, and need their gap alone.
     Vec3 normal() const { return separation / distance; }
   };
-  /// Inline: the assembly and every step-boundary pass call it once per listed pair.
+  /// Inline: the assembly and every step-boundary pass call it once per listed pair. The
+  /// difference is taken coordinate by coordinate, not as position_of(x, j) − position_of(x, i):
+  /// the same bits, but GCC 12 compiles the Vec3 difference into slower code, 1.047× the time
+  /// of a whole N = 859 run on one thread (PERFORMANCE.md, "A barrier fewer, and a regression").
   PairGeometry pair_geometry(int i, int j, const double* x, double strain) const {
-    const Vec3 d = box_.minimum_image(position_of(x, j) - position_of(x, i), strain);
+    const Vec3 d = box_.minimum_image(
+        Vec3(x[3 * j] - x[3 * i], x[3 * j + 1] - x[3 * i + 1], x[3 * j + 2] - x[3 * i + 2]), strain);
     const double distance = d.norm();
     return {d, distance, distance - 2.0};
   }
