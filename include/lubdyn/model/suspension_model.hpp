@@ -184,7 +184,7 @@ class SuspensionModel final : public integrators::DynamicsModel {
   /// Inline: the assembly and every step-boundary pass call it once per listed pair. The
   /// difference is taken coordinate by coordinate, not as position_of(x, j) − position_of(x, i):
   /// the same bits, but GCC 12 compiles the Vec3 difference into slower code, 1.047× the time
-  /// of a whole N = 859 run on one thread (PERFORMANCE.md, "A barrier fewer, and a regression").
+  /// of a whole N = 859 run on one thread (PERFORMANCE.md, "A regression, and a barrier fewer").
   PairGeometry pair_geometry(int i, int j, const double* x, double strain) const {
     const Vec3 d = box_.minimum_image(
         Vec3(x[3 * j] - x[3 * i], x[3 * j + 1] - x[3 * i + 1], x[3 * j + 2] - x[3 * i + 2]), strain);
