@@ -18,9 +18,10 @@ for b in json.load(sys.stdin)['benchmarks']:
     print(b['name'], b['real_time'] * {'ns': 1e-9, 'us': 1e-6, 'ms': 1e-3, 's': 1.0}[b['time_unit']])"
 }
 
-# The cache-line round trip in us, or "?".
+# The cache-line round trip in us, or "?" (and success either way: callers run under set -e
+# and pipefail).
 round_trip_us() {
-  probe_times RoundTrip 2>/dev/null | awk '/RoundTripTimes1000/ { printf "%.2f\n", $2 / 1000 * 1e6; found = 1 }
+  { probe_times RoundTrip 2>/dev/null || true; } | awk '/RoundTripTimes1000/ { printf "%.2f\n", $2 / 1000 * 1e6; found = 1 }
     END { if (!found) print "?" }'
 }
 
