@@ -10,7 +10,8 @@
 # Nothing else should run on the machine meanwhile: a busy core changes both readings.
 # Usage (repository root, after scripts/build.sh):
 #   bash validation/bench/near_watch.sh [LUBDYN] ["SETTINGS"] [REPEATS=3] [MAX_SECONDS=3600]
-# Environment: THRESHOLD (us, default 0.2), INTERVAL (s, default 20).
+# Environment: THRESHOLD (us, default 0.2), INTERVAL (s, default 20). Exit status 3: no reading
+# under THRESHOLD within MAX_SECONDS; 1: no probe binary.
 set -euo pipefail
 lubdyn="${1:-build/src/lubdyn}"
 settings="${2:-cg_near_contact_subdomains100}"
