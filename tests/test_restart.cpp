@@ -53,7 +53,6 @@ std::vector<double> read_all(const fs::path& file, const char* dataset) {
   return v;
 }
 
-/// Start lubdyn on `config`, wait until `trigger` exists, then send `sig`; returns the status.
 /// Each listed dataset of run `b`'s trajectory equals run `a`'s bit for bit.
 void expect_same_datasets(const fs::path& a, const fs::path& b, std::initializer_list<const char*> sets) {
   for (const char* set : sets) {
@@ -76,23 +75,45 @@ nlohmann::json near_contact_config_for(const fs::path& out) {
   return c;
 }
 
-int run_and_signal(const fs::path& config, const fs::path& trigger, int sig) {
+/// Start `lubdyn run --quiet config` in the background; its pid, or -1.
+pid_t spawn_run(const fs::path& config) {
   const std::string exe = LUBDYN_EXECUTABLE;
   std::vector<std::string> args = {exe, "run", "--quiet", config.string()};
   std::vector<char*> argv;
   for (auto& a : args) argv.push_back(a.data());
   argv.push_back(nullptr);
   pid_t pid;
-  if (posix_spawn(&pid, exe.c_str(), nullptr, nullptr, argv.data(), environ) != 0) return -1;
+  return posix_spawn(&pid, exe.c_str(), nullptr, nullptr, argv.data(), environ) == 0 ? pid : -1;
+}
+
+/// Start lubdyn on `config`, wait until `trigger` exists, then send `sig`; returns the status,
+/// or -1 (no start), -2 (finished before the trigger), -3 (finished before the signal). Only
+/// for runs that go on for seconds after the trigger: the kill lands 20–170 ms after it.
+int run_and_signal(const fs::path& config, const fs::path& trigger, int sig) {
+  const pid_t pid = spawn_run(config);
+  if (pid < 0) return -1;
   const auto give_up = std::chrono::steady_clock::now() + std::chrono::seconds(120);
   int status = 0;
   while (!fs::exists(trigger) && std::chrono::steady_clock::now() < give_up) {
-    if (waitpid(pid, &status, WNOHANG) == pid) return -2;  // finished before the trigger
+    if (waitpid(pid, &status, WNOHANG) == pid) return -2;
     std::this_thread::sleep_for(std::chrono::milliseconds(20));
   }
   std::this_thread::sleep_for(std::chrono::milliseconds(150));  // land somewhere mid-segment
+  if (waitpid(pid, &status, WNOHANG) == pid) return -3;
   kill(pid, sig);
   waitpid(pid, &status, 0);
+  return status;
+}
+
+/// Run lubdyn on `config` with LUBDYN_FAULT_INJECTION="kill@STEP", so that it dies by SIGKILL
+/// before that step (run_driver.cpp): a kill at a known point mid-segment, for runs too short
+/// for run_and_signal to hit; returns the status, or -1.
+int run_killed_before_step(const fs::path& config, long step) {
+  setenv("LUBDYN_FAULT_INJECTION", ("kill@" + std::to_string(step)).c_str(), 1);
+  const pid_t pid = spawn_run(config);
+  unsetenv("LUBDYN_FAULT_INJECTION");
+  int status = 0;
+  if (pid < 0 || waitpid(pid, &status, 0) != pid) return -1;
   return status;
 }
 
@@ -216,14 +237,20 @@ TEST_F(Restart, SlabNumberedRunExtendedByResumeIsBitwiseIdentical) {
 // The same after SIGKILL, with the near-contact CG, whose reused factor and extrapolated first
 // guess are not checkpointed: the resumed run must forget them exactly where the
 // uninterrupted one did. (It did not while a checkpoint recorded itself as still due: the
-// resumed run then wrote, and forgot at, an extra checkpoint after its first step.)
+// resumed run then wrote, and forgot at, an extra checkpoint after its first step.) This run
+// takes ~0.3 s, ~0.15 s of it after the second checkpoint, so a signal sent from outside
+// 20–170 ms after that checkpoint came too late in 1 try in 5 (measured); it dies instead
+// before step 1620 (strain 0.324: after the checkpoint and frame at 0.3, before the frame at
+// 0.35 and the checkpoint at 0.4).
 TEST_F(Restart, NearContactCgSigkillThenResumeIsBitwiseIdentical) {
   testing::write_text(base_ / "nck-whole.json", near_contact_config_for(base_ / "nck-whole").dump());
   ASSERT_EQ(testing::run_lubdyn("run --quiet " + (base_ / "nck-whole.json").string(), base_).status, 0);
   const fs::path out = base_ / "nck-killed";
   testing::write_text(base_ / "nck-killed.json", near_contact_config_for(out).dump());
-  const int status = run_and_signal(base_ / "nck-killed.json", out / "checkpoint.h5.prev", SIGKILL);
+  const int status = run_killed_before_step(base_ / "nck-killed.json", 1620);
   ASSERT_TRUE(WIFSIGNALED(status) && WTERMSIG(status) == SIGKILL) << status;
+  ASSERT_TRUE(fs::exists(out / "checkpoint.h5"));
+  ASSERT_FALSE(fs::exists(out / "summary.json"));
   const auto r = testing::run_lubdyn("run --quiet --resume " + (base_ / "nck-killed.json").string(), base_);
   ASSERT_EQ(r.status, 0) << r.err;
   expect_same_datasets(base_ / "nck-whole", out, {"/particles/all/position/value", "/particles/all/velocity/value"});

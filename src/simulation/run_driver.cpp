@@ -306,7 +306,9 @@ class RunDriver {
   }
 
   /// Test hook: LUBDYN_FAULT_INJECTION="nan@STEP" puts a NaN into the state before step STEP,
-  /// "overlap@STEP" moves particle 1 half into particle 0 (ARCHITECTURE.md, reliability tests).
+  /// "overlap@STEP" moves particle 1 half into particle 0 (ARCHITECTURE.md, reliability tests),
+  /// "kill@STEP" dies by SIGKILL there: a kill mid-segment at a known step, which a signal
+  /// sent from outside cannot promise on a run of a fraction of a second (restart tests).
   void inject_fault() {
     static const char* spec = std::getenv("LUBDYN_FAULT_INJECTION");
     if (!spec) return;
@@ -315,6 +317,7 @@ class RunDriver {
     if (at == std::string::npos || std::stoll(text.substr(at + 1)) != progress_.steps) return;
     const std::string what = text.substr(0, at);
     double* x = state_->data();
+    if (what == "kill") std::raise(SIGKILL);
     if (what == "nan") x[4] = std::nan("");
     if (what == "overlap")
       for (int a = 0; a < 3; ++a) x[3 + a] = x[a] + (a == 0 ? 1.0 : 0.0);
