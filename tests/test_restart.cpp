@@ -88,7 +88,7 @@ pid_t spawn_run(const fs::path& config) {
 
 /// Start lubdyn on `config`, wait until `trigger` exists, then send `sig`; returns the status,
 /// or -1 (no start), -2 (finished before the trigger), -3 (finished before the signal). Only
-/// for runs that go on for seconds after the trigger: the kill lands 20–170 ms after it.
+/// for runs that go on for seconds after the trigger: the kill lands 150–170 ms after it.
 int run_and_signal(const fs::path& config, const fs::path& trigger, int sig) {
   const pid_t pid = spawn_run(config);
   if (pid < 0) return -1;
@@ -239,7 +239,7 @@ TEST_F(Restart, SlabNumberedRunExtendedByResumeIsBitwiseIdentical) {
 // uninterrupted one did. (It did not while a checkpoint recorded itself as still due: the
 // resumed run then wrote, and forgot at, an extra checkpoint after its first step.) This run
 // takes ~0.3 s, ~0.15 s of it after the second checkpoint, so a signal sent from outside
-// 20–170 ms after that checkpoint came too late in 1 try in 5 (measured); it dies instead
+// 150–170 ms after that checkpoint came too late in 1 try in 5 (measured); it dies instead
 // before step 1620 (strain 0.324: after the checkpoint and frame at 0.3, before the frame at
 // 0.35 and the checkpoint at 0.4).
 TEST_F(Restart, NearContactCgSigkillThenResumeIsBitwiseIdentical) {
