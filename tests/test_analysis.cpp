@@ -2,6 +2,7 @@
 // so these are also files "not written by lubdyn").
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <random>
@@ -110,6 +111,51 @@ TEST(Analysis, StructureFactorOfLayersAndOfRandomPoints) {
   EXPECT_NEAR(*l.s_max, n, 1e-6 * n);
   const auto r = analyse(random, "uniform");
   for (double s : r.structure_factor) EXPECT_NEAR(s, 1.0, 4.0 / std::sqrt(frames));
+}
+
+// Layers whose spacing is not L/2: 11 equally spaced planes in L = 20 (λ = 20/11 = 1.82, as
+// touching spheres nest). S is N at k = 11 exactly (every particle on a plane, phases 2πj);
+// at k = 10 (λ = 2) the 11 planes' phases 2π·10j/11 sum to zero for equal occupancy, so S
+// there is only the occupancy noise, O(1) per frame: below N/10 with a wide margin. S_max
+// must be the peak over 1.6 ≤ λ ≤ 2.4 (MODEL.md §8), so it reads N at λ = 20/11; reading
+// S at λ = 2 (what analyze did before) fails this test. The layers form half-way through:
+// the per-frame layer order (largest S_k in the window) is then N, and O(1) before it.
+TEST(Analysis, StructureFactorPeakOfElevenLayersIsFoundOffHalfTheBox) {
+  const int n = 330, frames = 200;
+  std::mt19937_64 rng(5);
+  std::uniform_real_distribution<double> u(0.0, 20.0);
+  SyntheticTrajectory t;
+  t.particles = n;
+  t.dt = 0.1;
+  for (int f = 0; f < frames; ++f)
+    for (int i = 0; i < n; ++i) {
+      const double y = f < frames / 2 ? u(rng) : (20.0 / 11.0) * (i % 11) + 0.3;
+      t.positions.insert(t.positions.end(), {u(rng), y, u(rng)});
+    }
+  const auto r = analyse(t, "eleven-layers");
+  ASSERT_TRUE(r.s_max);
+  EXPECT_NEAR(*r.s_max_wavelength, 20.0 / 11.0, 1e-12);
+  // Half the frames layered (S = N), half random (S ≈ 1): the frame average is ≈ N/2.
+  EXPECT_NEAR(*r.s_max, 0.5 * n, 0.02 * n);
+  const auto& lambda = r.wavelength;
+  const auto at_two = std::find_if(lambda.begin(), lambda.end(), [](double l) { return std::abs(l - 2.0) < 1e-12; });
+  ASSERT_NE(at_two, lambda.end());
+  EXPECT_LT(r.structure_factor[static_cast<std::size_t>(at_two - lambda.begin())], 0.1 * n);
+
+  ASSERT_EQ(r.frame_layer_order.size(), static_cast<std::size_t>(frames));
+  EXPECT_NEAR(r.frame_layer_order.back(), n, 1e-6 * n);
+  EXPECT_NEAR(r.frame_layer_wavelength.back(), 20.0 / 11.0, 1e-12);
+  // Blocks of 5 strain = 50 frames: two random blocks (peak of 4 exponential S_k, mean
+  // ~2, below 10) then two layered ones (exactly N).
+  ASSERT_EQ(r.layer_order.peak.size(), 4u);
+  EXPECT_LT(r.layer_order.peak[0], 10.0);
+  EXPECT_LT(r.layer_order.peak[1], 10.0);
+  EXPECT_NEAR(r.layer_order.peak[2], n, 1e-6 * n);
+  EXPECT_NEAR(r.layer_order.strain[2], 10.0, 1e-9);
+  EXPECT_NEAR(r.layer_order.wavelength[3], 20.0 / 11.0, 1e-12);
+  const auto j = analysis::combine_runs({r});
+  EXPECT_NEAR(j.at("S_max_wavelength").get<double>(), 20.0 / 11.0, 1e-12);
+  EXPECT_EQ(j.at("runs")[0].at("structure_factor").at("S").size(), lambda.size());
 }
 
 // ḡ(r, θ) of an ideal gas is 1 in every bin: each bin holds a Poisson count, checked

@@ -44,6 +44,36 @@ class Csv {
   std::ofstream out_;
 };
 
+/// Standard error over the runs (null below two runs or when one lacks the value).
+nlohmann::json stderr_of(const std::vector<RunAnalysis>& runs, std::optional<double> RunAnalysis::*field) {
+  std::vector<double> v;
+  for (const auto& r : runs)
+    if (r.*field) v.push_back(*(r.*field));
+  if (v.size() < 2 || v.size() != runs.size()) return nullptr;
+  return value_or_null(mean_and_standard_error(v).stderr_);
+}
+
+/// λ of the largest run-averaged S(q_y) among the λ where each run has its S_max window.
+nlohmann::json peak_wavelength_of_mean(const std::vector<RunAnalysis>& runs) {
+  const auto& first = runs.front();
+  if (!first.s_max) return nullptr;
+  std::optional<double> best, best_lambda;
+  for (std::size_t k = 0; k < first.wavelength.size(); ++k) {
+    if (first.wavelength[k] < first.layer_lambda_min - 1e-12 || first.wavelength[k] > first.layer_lambda_max + 1e-12)
+      continue;
+    double mean = 0.0;
+    for (const auto& r : runs) {
+      if (k >= r.structure_factor.size() || r.wavelength[k] != first.wavelength[k]) return nullptr;
+      mean += r.structure_factor[k] / static_cast<double>(runs.size());
+    }
+    if (!best || mean > *best) {
+      best = mean;
+      best_lambda = first.wavelength[k];
+    }
+  }
+  return value_or_null(best_lambda);
+}
+
 }  // namespace
 
 nlohmann::json combine_runs(const std::vector<RunAnalysis>& runs) {
@@ -80,6 +110,12 @@ nlohmann::json combine_runs(const std::vector<RunAnalysis>& runs) {
                        {"diffusive", r.fit_y.diffusive && r.fit_z.diffusive},
                        {"D_yy_blocks", r.block_d_yy},
                        {"S_max", value_or_null(r.s_max)},
+                       {"S_max_wavelength", value_or_null(r.s_max_wavelength)},
+                       {"structure_factor", {{"wavelength", r.wavelength}, {"S", r.structure_factor}}},
+                       {"layer_order",
+                        {{"strain", r.layer_order.strain},
+                         {"S_peak", r.layer_order.peak},
+                         {"wavelength", r.layer_order.wavelength}}},
                        {"N_c", value_or_null(r.contacts_per_particle)},
                        {"sigma2_Uy", value_or_null(r.sigma2_uy)},
                        {"sigma2_Omega", value_or_null(r.sigma2_omega)}});
@@ -93,7 +129,8 @@ nlohmann::json combine_runs(const std::vector<RunAnalysis>& runs) {
           {"gamma0", mean_and_standard_error(gamma0).mean},
           {"diffusive", diffusive},
           {"S_max", mean_of(runs, &RunAnalysis::s_max)},
-          {"S_max_wavelength", value_or_null(runs.front().s_max_wavelength)},
+          {"S_max_stderr", stderr_of(runs, &RunAnalysis::s_max)},
+          {"S_max_wavelength", peak_wavelength_of_mean(runs)},
           {"N_c", mean_of(runs, &RunAnalysis::contacts_per_particle)},
           {"sigma2_Omega", mean_of(runs, &RunAnalysis::sigma2_omega)},
           {"sigma2_Uy", mean_of(runs, &RunAnalysis::sigma2_uy)},
@@ -103,7 +140,12 @@ nlohmann::json combine_runs(const std::vector<RunAnalysis>& runs) {
             {"fit", "eq. 4.1 by least squares from gamma0 (local log-slope within 0.85-1.15 from there on) "
                     "to a quarter of the trajectory"},
             {"stderr", "standard error over runs; with one run, over its 4 consecutive blocks"},
-            {"S", "S(q_y) = |sum exp(i q_y y)|^2 / N averaged over frames, q_y = 2 pi k / L; S_max at lambda ~ 2"},
+            {"S", "S(q_y) = |sum exp(i q_y y)|^2 / N averaged over frames, q_y = 2 pi k / L, lambda = L / k; "
+                  "S_max: per run the peak of S over 1.6 <= lambda <= 2.4, then the mean over runs; "
+                  "S_max_wavelength: the lambda of the peak of the run-averaged S"},
+            {"layer_order", "per frame the largest |sum exp(i q_y y)|^2 / N over 1.6 <= lambda <= 2.4, "
+                            "averaged over blocks of 5 strain (strain from the first analysed frame); "
+                            "every frame in layer_order.csv"},
             {"g", "g(r, theta): theta about the y axis, both orientations of each pair, normalised by "
                   "frames N rho V_bin"}}}};
 }
@@ -131,6 +173,14 @@ std::vector<std::string> write_report(const std::string& dir, const std::vector<
       for (const auto& r : runs) s += (k < r.structure_factor.size() ? r.structure_factor[k] : NAN) / count;
       csv.row(k + 1, runs.front().q[k], runs.front().wavelength[k], s);
     }
+    csv.close();
+  }
+  if (!runs.front().frame_layer_order.empty()) {
+    Csv csv(file("layer_order.csv"), "run,strain,S_peak,wavelength");
+    for (std::size_t r = 0; r < runs.size(); ++r)
+      for (std::size_t k = 0; k < runs[r].frame_layer_order.size(); ++k)
+        csv.row(r, static_cast<double>(k) * runs[r].frame_spacing, runs[r].frame_layer_order[k],
+                runs[r].frame_layer_wavelength[k]);
     csv.close();
   }
   if (runs.front().pair_correlation) {

@@ -1,7 +1,9 @@
 #include "lubdyn/analysis/trajectory_analysis.hpp"
 
 #include <cmath>
+#include <algorithm>
 #include <complex>
+#include <map>
 #include <numbers>
 #include <span>
 #include <stdexcept>
@@ -41,6 +43,32 @@ std::optional<double> roughness_from(const io::H5mdReader& reader) {
   }
 }
 
+bool in_layer_window(double lambda, const AnalysisOptions& o) {
+  return lambda >= o.layer_lambda_min - 1e-12 && lambda <= o.layer_lambda_max + 1e-12;
+}
+
+LayerOrderSeries block_layer_order(const std::vector<double>& peak, const std::vector<double>& lambda,
+                                   double frame_spacing, double block_strain) {
+  LayerOrderSeries s;
+  if (peak.empty() || !(frame_spacing > 0.0)) return s;
+  const auto per_block = static_cast<std::size_t>(std::max(1.0, std::round(block_strain / frame_spacing)));
+  for (std::size_t from = 0; from < peak.size(); from += per_block) {
+    const std::size_t to = std::min(peak.size(), from + per_block);
+    double sum = 0.0;
+    std::map<double, int> votes;
+    for (std::size_t k = from; k < to; ++k) {
+      sum += peak[k];
+      ++votes[lambda[k]];
+    }
+    s.strain.push_back(static_cast<double>(from) * frame_spacing);
+    s.peak.push_back(sum / static_cast<double>(to - from));
+    s.wavelength.push_back(std::max_element(votes.begin(), votes.end(), [](const auto& a, const auto& b) {
+                             return a.second < b.second;
+                           })->first);
+  }
+  return s;
+}
+
 }  // namespace
 
 RunAnalysis analyze_trajectory(const io::H5mdReader& reader, const AnalysisOptions& o) {
@@ -65,6 +93,8 @@ RunAnalysis analyze_trajectory(const io::H5mdReader& reader, const AnalysisOptio
                                 std::to_string(static_cast<std::int64_t>(k) + first) + ")");
   r.duration = times.back() - times.front();
   r.box_length = reader.box_length();
+  r.layer_lambda_min = o.layer_lambda_min;
+  r.layer_lambda_max = o.layer_lambda_max;
 
   const int n = r.particles;
   const double density = r.box_length ? n / std::pow(*r.box_length, 3) : 0.0;
@@ -103,11 +133,22 @@ RunAnalysis analyze_trajectory(const io::H5mdReader& reader, const AnalysisOptio
       zs.values.push_back(x[3 * i + 2]);
     }
     const double strain = reader.strain(k);
+    double frame_peak = -1.0, frame_lambda = 0.0;
     for (int kk = 1; kk <= k_max; ++kk) {
       const double q = 2.0 * kPi * kk / *r.box_length;
       std::complex<double> sum = 0.0;
       for (int i = 0; i < n; ++i) sum += std::polar(1.0, q * x[3 * i + 1]);
-      s_sum[static_cast<std::size_t>(kk - 1)] += std::norm(sum) / n;
+      const double s_k = std::norm(sum) / n;
+      s_sum[static_cast<std::size_t>(kk - 1)] += s_k;
+      const double lambda = *r.box_length / kk;
+      if (in_layer_window(lambda, o) && s_k > frame_peak) {
+        frame_peak = s_k;
+        frame_lambda = lambda;
+      }
+    }
+    if (frame_peak >= 0.0) {
+      r.frame_layer_order.push_back(frame_peak);
+      r.frame_layer_wavelength.push_back(frame_lambda);
     }
     if (pairs) {
       for (const auto& p : geometry::cell_search_pairs(box, x, strain, o.pair_r_max)) {
@@ -183,18 +224,19 @@ RunAnalysis analyze_trajectory(const io::H5mdReader& reader, const AnalysisOptio
   }
 
   if (k_max > 0) {
-    double best = 1e300;
     for (int kk = 1; kk <= k_max; ++kk) {
       const double q = 2.0 * kPi * kk / *r.box_length;
       r.q.push_back(q);
-      r.wavelength.push_back(2.0 * kPi / q);
+      r.wavelength.push_back(*r.box_length / kk);
       r.structure_factor.push_back(s_sum[static_cast<std::size_t>(kk - 1)] / static_cast<double>(r.frames));
-      if (std::abs(r.wavelength.back() - 2.0) < best) {
-        best = std::abs(r.wavelength.back() - 2.0);
+      // MODEL.md §8: S_max is the peak over the layer window, not S at λ = 2 exactly.
+      if (in_layer_window(r.wavelength.back(), o) && (!r.s_max || r.structure_factor.back() > *r.s_max)) {
         r.s_max = r.structure_factor.back();
         r.s_max_wavelength = r.wavelength.back();
       }
     }
+    r.layer_order = block_layer_order(r.frame_layer_order, r.frame_layer_wavelength, r.frame_spacing,
+                                      o.layer_block_strain);
   }
   if (pairs) {
     // ḡ = counts / (frames · N · ρ · V_bin), V_bin = (2π/3)(r₂³ − r₁³)(cos θ₁ − cos θ₂): the

@@ -22,6 +22,17 @@ struct AnalysisOptions {
   int omega_bins = 80;
   int slip_h_bins = 20;          // |ΔU_t| map: h ∈ [h_min, 2ε] (or the largest contact gap)
   int slip_theta_bins = 18;      // in-plane angle of r_αβ, folded to [0°, 180°)
+  double layer_lambda_min = 1.6;  // S_max: the peak of S(q_y) over λ in [min, max] (layers of
+  double layer_lambda_max = 2.4;  // touching spheres: λ = 2, or nested, e.g. 11 layers in L = 20)
+  double layer_block_strain = 5.0;  // the per-frame layer order averaged over blocks of this strain
+};
+
+/// Layer order against strain: per frame, S_k = |Σ exp(i q_k y)|²/N at the k of the layer
+/// window where it is largest, averaged over blocks of frames (a compact time series).
+struct LayerOrderSeries {
+  std::vector<double> strain;      // block start, strain since the first analysed frame
+  std::vector<double> peak;        // block mean of the frame's largest S_k in the window
+  std::vector<double> wavelength;  // λ most often at the peak in the block
 };
 
 struct Histogram2D {
@@ -42,7 +53,11 @@ struct RunAnalysis {
   std::vector<double> block_d_yy, block_d_zz;  // D from each quarter of the trajectory
   std::optional<double> box_length;
   std::vector<double> q, wavelength, structure_factor;  // q_y = 2πk/L, λ = 2π/q
-  std::optional<double> s_max, s_max_wavelength;         // S at λ ≈ 2
+  std::optional<double> s_max, s_max_wavelength;         // peak of S(q_y) over the layer window, its λ
+  double layer_lambda_min = 0.0, layer_lambda_max = 0.0;  // the window used (AnalysisOptions)
+  LayerOrderSeries layer_order;                           // per-frame layer order, in blocks
+  std::vector<double> frame_layer_order;                  // per frame: largest S_k in the window
+  std::vector<double> frame_layer_wavelength;             // per frame: the λ of that S_k
   std::optional<Histogram2D> pair_correlation;            // ḡ(r, θ)
   std::optional<double> contacts_per_particle;
   std::optional<double> sigma2_uy, sigma2_omega;
