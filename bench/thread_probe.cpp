@@ -3,7 +3,8 @@
 // trip of one cache line between two threads, and whether two threads each doing private work
 // slow each other down. lubdyn's near-contact CG with additive subdomains meets 5 barriers per
 // iteration and moves the vectors near its threads' slab faces between the cores
-// (PERFORMANCE.md, "Two threads: what the machine allows", "A numbered by slabs", "Contacts by
+// (validation/bench/results/performance_history.md, "Two threads: what the machine allows",
+// "A numbered by slabs", "Contacts by
 // pair and a barrier of our own"), so these are the overheads to set against what a second
 // thread saves at a given N on a given machine.
 //   build/bench/lubdyn_thread_probe
@@ -45,7 +46,7 @@ BENCHMARK(BM_TeamBarrierTimes1000)->Unit(benchmark::kMicrosecond)->UseRealTime()
 // counter, then writes it back (acquire/release), so every round moves the line there and back.
 // On the 2-core VMs measured: 0.11-0.12 us per round trip while the host ran the two vCPUs on
 // cores sharing a cache, 0.40-0.50 us while it placed them apart, and the two-thread CG then
-// took ~1.25x its time at N = 859 (PERFORMANCE.md, "Where the host puts the two CPUs").
+// took ~1.25x its time at N = 859 (docs/performance.md, "Scaling with threads").
 void BM_CacheLineRoundTripTimes1000(benchmark::State& state) {
   int team = 0;
 #pragma omp parallel num_threads(2)

@@ -3,7 +3,7 @@
 // per particle), held as dense 6×6 blocks: one row index per 36 values and fixed-size block
 // products, where CHOLMOD's scalar kernels load an index per value. For the subdomain factors
 // of the near-contact preconditioner, whose triangular solves are most of a CG iteration's
-// cost (BM_NearContactApply against BM_ResistanceProduct, PERFORMANCE.md).
+// cost (BM_NearContactApply against BM_ResistanceProduct, docs/performance.md).
 //
 // It needs a fill-reducing permutation that moves whole blocks and keeps each block's six
 // unknowns in order (block_permutation_for below, given to cholmod_analyze_p without

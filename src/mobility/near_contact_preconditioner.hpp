@@ -9,7 +9,7 @@
 //
 // The coupled pairs form a sparse graph (a few per particle), but at φ = 0.45 it percolates
 // and its factor fills in like a 3D mesh: cheap at N ≈ 1000, dominant by N = 4000
-// (PERFORMANCE.md). With subdomain_size > 0 the particles are split into subdomains of about
+// (docs/performance.md). With subdomain_size > 0 the particles are split into subdomains of about
 // that many (subdomain_partition.hpp), each extended by the particles coupled to it, and P⁻¹
 // is replaced by the additive Schwarz sum Σ_s R_sᵀ P_s⁻¹ R_s over the principal submatrices
 // P_s of P on the extended subdomains: every coupled pair lies whole in some P_s, the factor
@@ -23,8 +23,8 @@
 // back. It is SPD, and with exact subdomain solves its eigenvalues against P lie in (0, 1],
 // so it loses the additive sum's top end (λ_max ≈ the number of subdomains a particle
 // belongs to): κ(P⁻¹A) = 7.0–7.7 at N = 250–4000 as for one factor, against 20–38.5
-// additive, for twice the subdomain solves per application (PERFORMANCE.md, "Block triangular
-// solves and the multiplicative sweep"). The subdomains are coloured so that no two of one
+// additive, for twice the subdomain solves per application (docs/performance.md,
+// "Subdomains"). The subdomains are coloured so that no two of one
 // colour share a particle or a cut coupling's partner; the sweep runs colour by colour (in
 // parallel within a colour), so its result is that of one fixed order whatever the thread
 // count.

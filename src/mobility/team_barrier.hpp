@@ -2,8 +2,8 @@
 // A barrier for the threads of one OpenMP team that spins on one cache line. libgomp's barrier
 // costs ~1.4 µs on two threads of the machines measured, this one ~0.25–0.5 µs
 // (build/bench/lubdyn_thread_probe, BM_OmpBarrierTimes1000 against BM_TeamBarrierTimes1000),
-// and the near-contact CG meets five per iteration, of ~0.1 ms at N = 859 (PERFORMANCE.md,
-// "Contacts by pair and a barrier of our own"). The CG's shared loops (team_sum.hpp, the
+// and the near-contact CG meets five per iteration, of ~0.1 ms at N = 859 (docs/performance.md,
+// "Scaling with threads"). The CG's shared loops (team_sum.hpp, the
 // additive subdomain solves) therefore split their ranges by hand and end at one of these
 // instead of an `omp for`'s barrier. Private to src/mobility.
 #include <omp.h>

@@ -272,7 +272,7 @@ void SuspensionModel::solve_mobility(double strain) {
   // linearly in strain to this one, when this solve lies ahead of them by at most twice their
   // spacing (AB4's steps, CVODE's forward evaluations; RK4's repeated stages and CVODE's
   // retried steps keep the last solution). At the paper's Δγ it cuts near-contact CG from 5.9
-  // to 4.1 iterations per solve (PERFORMANCE.md); any guess converges to the same tolerance.
+  // to 4.1 iterations per solve (docs/performance.md); any guess converges to the same tolerance.
   scratch_solution_ = solution_;
   if (strain > solution_strain_ && solution_strain_ > earlier_strain_ &&
       strain - solution_strain_ <= 2.0 * (solution_strain_ - earlier_strain_))

@@ -5,8 +5,8 @@
 // close in the numbering, and a contiguous run of the numbering — what an OpenMP thread's
 // static share of a loop over particles is — is one slab of the box: the particles a thread
 // writes are, but for those near its slab's two faces, the ones its rows read, so that far
-// fewer cache lines move between the cores in each CG iteration (PERFORMANCE.md, "Two
-// threads: what the machine allows").
+// fewer cache lines move between the cores in each CG iteration (docs/performance.md, "Scaling
+// with threads").
 #include <span>
 #include <vector>
 

@@ -3,7 +3,7 @@
 // the cores of the overlapping subdomains over which the near-contact preconditioner can be
 // split (src/mobility/near_contact_preconditioner.hpp), so that its Cholesky factor, and the
 // cost of each triangular solve, grows linearly with N instead of like a 3D mesh's
-// (PERFORMANCE.md, "Scaling with N").
+// (docs/performance.md, "Scaling with N").
 //
 // Greedy graph growing on the pair graph (the neighbour-list pairs, i.e. particles within
 // 2 + h_c + skin): breadth-first search from a seed until the subdomain holds target_size
