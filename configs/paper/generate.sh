@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Writes the paper's run configs (Zhang, Kopelevich & Butler 2024, §2.3 and §4) into this
 # folder: L = 20, AB4 at Δγ = 2e-4 (ε < 0.02) or 5e-4 (ε = 0.02), δ = 0.05ε, m = 2/7, the
-# near-contact CG solve at relative residual 1e-6 (PERFORMANCE.md),
+# near-contact CG solve at relative residual 1e-6 (docs/performance.md),
 # steady state detected automatically ("auto"), then 100 strain units of data sampled every
 # 0.1. Seeds 1…8 are the paper's eight runs per point: pass --seed to lubdyn campaigns, or
 # edit particles.seed. Re-run this script after changing it; the JSON files are committed.
@@ -12,7 +12,7 @@ write() {  # name phi eps mu
   if [ "$eps" = "0.02" ]; then dt=5e-4; fi
   cat > "$name.json" <<JSON
 {
-  "comment": "Paper run: phi = $phi, eps = $eps, mu = $mu, L = 20, AB4 dt = $dt, near-contact CG at 1e-6 (same trajectories as CHOLMOD to 5e-5 over 2 strain, ~13x faster at phi = 0.45: PERFORMANCE.md), auto warm-up, 100 strain units of data.",
+  "comment": "Paper run: phi = $phi, eps = $eps, mu = $mu, L = 20, AB4 dt = $dt, near-contact CG at 1e-6 (same trajectories as CHOLMOD to 5e-5 over 2 strain, ~13x faster at phi = 0.45: docs/performance.md), auto warm-up, 100 strain units of data.",
   "particles":   {"volume_fraction": $phi, "box_length": 20.0, "seed": 1},
   "contact":     {"roughness": $eps, "friction": $mu, "delta_over_roughness": 0.05, "tangential_stiffness_factor": 0.2857142857},
   "lubrication": {"cutoff": 0.5, "gap_floor": 1e-6},

@@ -2,7 +2,7 @@
 # Interleaved A/B comparison of two lubdyn builds on one run config: PAIRS times, run A then
 # B, and print each pair's seconds per strain and the ratio B/A, then the median ratio. On a
 # shared machine the speed drifts by more than most code changes over minutes, so two series
-# run one after the other can mislead (PERFORMANCE.md, "Threads"); pairs of adjacent runs
+# run one after the other can mislead (docs/performance.md, "How to measure"); pairs of adjacent runs
 # see the same machine. Build the two versions first, e.g. `git worktree add ../lubdyn-a
 # <commit> && (cd ../lubdyn-a && bash scripts/build.sh)`.
 # Usage (repository root): bash validation/bench/ab_compare.sh LUBDYN_A LUBDYN_B CONFIG [THREADS=1] [PAIRS=5]

@@ -1,7 +1,7 @@
 #!/usr/bin/python3
-"""Why the near-contact CG takes more iterations per solve at larger N (PERFORMANCE.md,
-"Where the growth with N comes from"): groups the solves of a run by how many pairs crossed the
-lubrication cutoff h = h_c since the previous assembly (a jump of A, MODEL.md §2) and prints,
+"""Why the near-contact CG takes more iterations per solve at larger N (docs/performance.md,
+"Scaling with N"): groups the solves of a run by how many pairs crossed the
+lubrication cutoff h = h_c since the previous assembly (a jump of A, docs/model.md §2) and prints,
 per group, the median of ‖r₀‖/‖b‖ from CG's first guess and the mean iterations; then the
 solves with no crossing split into those with none at the two assemblies before either
 ("clean") and those after one ("after"): the extrapolated first guess, made from the last

@@ -2,7 +2,7 @@
 # Waits for the host to run the VM's two vCPUs near each other, then measures the two-thread
 # speed-up there. On a cloud VM the cache-line round trip between the two threads is 0.11-0.18 us
 # when they share a cache and 0.34-0.55 us when they do not, and the two-thread runs of N = 859
-# take ~1.3x as long in the second case (PERFORMANCE.md, "Where the host puts the two CPUs"); the
+# take ~1.3x as long in the second case (docs/performance.md, "Scaling with threads"); the
 # placement is the host's and can stay either way for minutes or hours. This probes the round trip
 # every INTERVAL seconds (machine_check.sh) and, on the first reading under THRESHOLD, runs
 # `threads.sh LUBDYN "SETTINGS" REPEATS` (which prints the round trip before and after each
