@@ -26,7 +26,7 @@ target_link_libraries(lubdyn_unit_tests PRIVATE lubdyn_core GTest::gtest_main hd
 target_include_directories(lubdyn_unit_tests PRIVATE ${PROJECT_SOURCE_DIR}/src)
 add_dependencies(lubdyn_unit_tests lubdyn)
 include(GoogleTest)
-# One OpenMP/OpenBLAS thread: Debian's CHOLMOD otherwise oversubscribes 2 cores (NOTES.md).
+# One OpenMP/OpenBLAS thread: Debian's CHOLMOD otherwise oversubscribes 2 cores (docs/building.md).
 gtest_discover_tests(lubdyn_unit_tests
   PROPERTIES ENVIRONMENT "OMP_THREAD_LIMIT=1;OPENBLAS_NUM_THREADS=1")
 

@@ -117,7 +117,7 @@ TEST(Analysis, StructureFactorOfLayersAndOfRandomPoints) {
 // touching spheres nest). S is N at k = 11 exactly (every particle on a plane, phases 2πj);
 // at k = 10 (λ = 2) the 11 planes' phases 2π·10j/11 sum to zero for equal occupancy, so S
 // there is only the occupancy noise, O(1) per frame: below N/10 with a wide margin. S_max
-// must be the peak over 1.6 ≤ λ ≤ 2.4 (MODEL.md §8), so it reads N at λ = 20/11; reading
+// must be the peak over 1.6 ≤ λ ≤ 2.4 (docs/model.md §8), so it reads N at λ = 20/11; reading
 // S at λ = 2 (what analyze did before) fails this test. The layers form half-way through:
 // the per-frame layer order (largest S_k in the window) is then N, and O(1) before it.
 TEST(Analysis, StructureFactorPeakOfElevenLayersIsFoundOffHalfTheBox) {

@@ -1,4 +1,4 @@
-// Hertz contact and the Cundall–Strack spring (MODEL.md §4).
+// Hertz contact and the Cundall–Strack spring (docs/model.md §4).
 #include <gtest/gtest.h>
 
 #include <cmath>

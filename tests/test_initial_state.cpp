@@ -1,4 +1,4 @@
-// Initial states (MODEL.md §7): random sequential placement and overlap removal give no
+// Initial states (docs/model.md §7): random sequential placement and overlap removal give no
 // overlaps and the requested volume fraction, up to φ = 0.50 at L = 20.
 #include <gtest/gtest.h>
 

@@ -1,4 +1,4 @@
-// Lees–Edwards geometry (MODEL.md §5) and identity 8 of §9.
+// Lees–Edwards geometry (docs/model.md §5) and identity 8 of §9.
 #include <gtest/gtest.h>
 
 #include <bit>

@@ -1,4 +1,4 @@
-// MODEL.md §9 identities 1–3 and the strain terms (A9, A10) of the lubrication model.
+// docs/model.md §9 identities 1–3 and the strain terms (A9, A10) of the lubrication model.
 #include <gtest/gtest.h>
 
 #include <Eigen/Eigenvalues>
@@ -109,7 +109,7 @@ TEST(Lubrication, StrainForcesMatchTensorFormsA9A10) {
     const Vec3 n = testing::random_unit_vector(rng);
     const Mat3 e = testing::random_symmetric_traceless(rng);
     const double x = 1.0 / (4.0 * h), l = std::log(1.0 / h);
-    // The table of MODEL.md §3 as [γ][δ] with α = 0, β = 1.
+    // The table of docs/model.md §3 as [γ][δ] with α = 0, β = 1.
     const double XG[2][2] = {{x, -x}, {x, -x}};                 // αα, αβ / βα, ββ
     const double YG[2][2] = {{l / 12, -l / 12}, {l / 12, -l / 12}};
     const double YH[2][2] = {{l / 30, 2 * l / 15}, {2 * l / 15, l / 30}};
@@ -136,7 +136,7 @@ TEST(Lubrication, StrainForcesMatchTensorFormsA9A10) {
   }
 }
 
-// The table of MODEL.md §3 entry by entry (guards against a transcription slip in one cell).
+// The table of docs/model.md §3 entry by entry (guards against a transcription slip in one cell).
 TEST(Lubrication, ScalarTableMatchesModel) {
   const double h = 0.01, x = 1.0 / (4.0 * h), l = std::log(100.0);
   const auto s = physics::lubrication_scalars(h);

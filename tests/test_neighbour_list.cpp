@@ -1,4 +1,4 @@
-// Neighbour search (MODEL.md §5): cell search equals the O(N²) search under Lees–Edwards at
+// Neighbour search (docs/model.md §5): cell search equals the O(N²) search under Lees–Edwards at
 // several strains, and the Verlet rebuild criterion never lets a close pair go missing.
 #include <gtest/gtest.h>
 

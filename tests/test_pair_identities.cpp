@@ -1,4 +1,4 @@
-// MODEL.md §9 identities 4–7: two-sphere mobility problems with drag + lubrication, solved by
+// docs/model.md §9 identities 4–7: two-sphere mobility problems with drag + lubrication, solved by
 // the full model (matrix assembly + CHOLMOD) and compared with the closed forms.
 #include <gtest/gtest.h>
 

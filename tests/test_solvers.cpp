@@ -30,7 +30,8 @@ Eigen::VectorXd disturbance_with(mobility::SolverOptions solver, const std::vect
   return m.disturbance();
 }
 
-/// The Stokes drag block of one particle: I for translation, (4/3) I for rotation (MODEL.md eq. 2.4).
+/// The Stokes drag block of one particle: I for translation, (4/3) I for rotation
+/// (docs/model.md eq. 2.4).
 Mat6 drag_block() {
   Mat6 drag = Mat6::Zero();
   drag.diagonal() << 1, 1, 1, 4.0 / 3, 4.0 / 3, 4.0 / 3;

@@ -229,7 +229,7 @@ RunAnalysis analyze_trajectory(const io::H5mdReader& reader, const AnalysisOptio
       r.q.push_back(q);
       r.wavelength.push_back(*r.box_length / kk);
       r.structure_factor.push_back(s_sum[static_cast<std::size_t>(kk - 1)] / static_cast<double>(r.frames));
-      // MODEL.md §8: S_max is the peak over the layer window, not S at λ = 2 exactly.
+      // docs/model.md §8: S_max is the peak over the layer window, not S at λ = 2 exactly.
       if (in_layer_window(r.wavelength.back(), o) && (!r.s_max || r.structure_factor.back() > *r.s_max)) {
         r.s_max = r.structure_factor.back();
         r.s_max_wavelength = r.wavelength.back();

@@ -1,4 +1,4 @@
-// lubdyn command line (../shared/INTERFACE.md): run, pair, --version.
+// lubdyn command line (README.md, "Commands"): run, pair, --version.
 #include <CLI/CLI.hpp>
 
 #include <cstdio>

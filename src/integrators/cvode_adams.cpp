@@ -61,7 +61,7 @@ CvodeAdams::CvodeAdams(DynamicsModel& model, const StateVector& initial, double 
 
 CvodeAdams::~CvodeAdams() {
   CVodeFree(&memory_);
-  if (nonlinear_solver_) SUNNonlinSolFree(nonlinear_solver_);  // after CVodeFree (NOTES.md)
+  if (nonlinear_solver_) SUNNonlinSolFree(nonlinear_solver_);  // after CVodeFree (docs/building.md)
 }
 
 void CvodeAdams::check(int flag, const char* what) const {
@@ -93,7 +93,7 @@ void CvodeAdams::harvest_counters() {
 }
 
 void CvodeAdams::reinitialize(double strain, const StateVector& state) {
-  // CVodeReInit zeroes CVODE's counters: bank them first (NOTES.md).
+  // CVodeReInit zeroes CVODE's counters: bank them first (docs/building.md).
   harvest_counters();
   totals_.steps += since_init_.steps;
   totals_.rhs_evaluations += since_init_.rhs_evaluations;
@@ -126,7 +126,7 @@ double CvodeAdams::step(DynamicsModel& model, double strain, StateVector& state,
   }
   if (model.event_layout_changed()) {
     set_root_functions();
-    restart = true;  // a new root count needs a re-initialisation (NOTES.md: spurious roots)
+    restart = true;  // a new root count needs a re-initialisation (docs/building.md: spurious roots)
   }
   if (restart) reinitialize(reached, state);
   return reached;

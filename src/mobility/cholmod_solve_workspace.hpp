@@ -1,6 +1,6 @@
 #pragma once
 // cholmod_solve2 on an Eigen vector, with the solution and workspace buffers kept between
-// calls (NOTES.md: reallocating them per solve costs measurably). Shared by the CHOLMOD
+// calls (docs/building.md: reallocating them per solve costs measurably). Shared by the CHOLMOD
 // back-end and the near-contact preconditioner (private to src/mobility).
 #include <cholmod.h>
 

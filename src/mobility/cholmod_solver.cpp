@@ -1,5 +1,5 @@
 // CHOLMOD supernodal Cholesky: analyse when the pattern changes, factorise per solve,
-// cholmod_solve2 with workspace reused between solves (NOTES.md).
+// cholmod_solve2 with workspace reused between solves (docs/building.md).
 #include <cholmod.h>
 
 #include "cholmod_solve_workspace.hpp"

@@ -1,5 +1,5 @@
 #pragma once
-// Preconditioner for CG on the resistance matrix A = D + Σ R_αβ (MODEL.md §2): the exact
+// Preconditioner for CG on the resistance matrix A = D + Σ R_αβ (docs/model.md §2): the exact
 // Cholesky factor of
 //     P = block-diagonal of A  +  the off-diagonal blocks of the nearly touching pairs.
 // The ill-conditioning of A comes from the 1/h squeeze terms of pairs at small gaps h (λ_max

@@ -1,5 +1,5 @@
-// SuspensionModel's contacts at step boundaries (MODEL.md §4): the kinematics at the start of a
-// step, the spring update, losses and onsets at its end, and the index from listed pairs to
+// SuspensionModel's contacts at step boundaries (docs/model.md §4): the kinematics at the start
+// of a step, the spring update, losses and onsets at its end, and the index from listed pairs to
 // their contacts that the assembly reads the springs through.
 //
 // Contacts live in a hash map by pair key (contacts(), snapshots, the CVODE events). The loops
@@ -109,7 +109,7 @@ void SuspensionModel::end_step(double strain_old, double strain_new, const doubl
     contact_index_stale_ = true;
     counters_.contact_onsets += register_new_contacts(strain_new, x_new);
   } else {
-    // One pass over the listed pairs. Persisting contacts: spring update (MODEL.md §4 steps
+    // One pass over the listed pairs. Persisting contacts: spring update (docs/model.md §4 steps
     // 2–4); losses (step 5) and onsets (step 1, ξ = 0) noted for the pass after.
     for (auto& found : found_by_thread_) found.clear();
     std::vector<std::size_t> lost;

@@ -163,14 +163,15 @@ void SuspensionModel::assemble(double strain, const double* x) {
   const auto& pairs = neighbours_.pairs();
   PairScan total;
   if (resistance_.layout() == mobility::MatrixLayout::upper) {
-    // Pair by pair: each pair evaluated once, its terms added to both particles (MODEL.md §2–4).
+    // Pair by pair: each pair evaluated once, its terms added to both particles
+    // (docs/model.md §2–4).
     // Each pair block is cleared just before its pair adds to it, so that A's values are
     // written in one pass in storage order, not zeroed in a pass of their own first.
     for (int p = 0; p < particles_; ++p) resistance_.reset_diagonal_to_drag(p);
     rhs_.setZero();
 #ifdef LUBDYN_TRACE_CG
     // Diagnostics build: the pairs that crossed h = h_c since the last assembly (a jump of A,
-    // MODEL.md §2), −1 after a new neighbour list; validation/bench/cg_start_residual.sh.
+    // docs/model.md §2), −1 after a new neighbour list; validation/bench/cg_start_residual.sh.
     int crossings = 0;
 #endif
     for (std::size_t k : resistance_.pairs_in_storage_order()) {

@@ -1,6 +1,6 @@
 #pragma once
 // An independent calculation of a two-sphere collision in the shear plane, written from the
-// closed forms of MODEL.md §9 (identities 5, 6, 7) instead of the 12×12 resistance matrix,
+// closed forms of docs/model.md §9 (identities 5, 6, 7) instead of the 12×12 resistance matrix,
 // the sparse solver and the AB4 code that `lubdyn pair` uses. The relative position r =
 // r_β − r_α = d n obeys
 //   dr/dγ = (y, 0) + 2s n + 2u t,   t = ẑ × n,
@@ -8,7 +8,7 @@
 // with e = n·E∞·n, g = t·E∞·n, h_l = max(h, h_floor), L = ln(1/h_l), F_c the Hertz force and
 // F_t = k_t ξ the spring force; the spin is Ω_z = −½ + (3Lg + 9F_t)/(12 + 7L), and the sliding
 // speed ΔU_t·t = 2u − y n_y + 1 − 2(Ω_z + ½). Outside h_c every disturbance vanishes.
-// The spring follows the same step-boundary rule (MODEL.md §4), which in the plane is a
+// The spring follows the same step-boundary rule (docs/model.md §4), which in the plane is a
 // scalar along t: ξ ← clamp(ξ + ΔU_t Δγ, ±μF_n/k_t). Integration: classical RK4.
 #include <algorithm>
 #include <cmath>

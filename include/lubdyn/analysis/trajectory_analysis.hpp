@@ -1,5 +1,5 @@
 #pragma once
-// The observables of the paper's §4 from one H5MD trajectory (MODEL.md §8): MSD and D_yy,
+// The observables of the paper's §4 from one H5MD trajectory (docs/model.md §8): MSD and D_yy,
 // D_zz; S(q_y); ḡ(r, θ); N_c; Ω_z − Ω∞_z histogram and σ_Ω²; σ_U² and C_yy(τ); mean |ΔU_t|
 // near contact over (h, θ). Whatever the file cannot give stays empty (reported as null).
 #include <optional>

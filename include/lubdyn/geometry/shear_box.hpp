@@ -1,9 +1,9 @@
 #pragma once
-// The simulation domain: a cubic Lees–Edwards box (MODEL.md §5) or unbounded simple shear.
+// The simulation domain: a cubic Lees–Edwards box (docs/model.md §5) or unbounded simple shear.
 //
 // Positions are stored unwrapped in all three directions. An unwrapped trajectory moving with
 // U = U∞(r) + Ũ is exactly one member of the Lees–Edwards image lattice (the image j boxes up
-// in y sits j·γ·L further in x and moves j·L faster), so the minimum-image rule of MODEL.md §5
+// in y sits j·γ·L further in x and moves j·L faster), so the minimum-image rule of docs/model.md §5
 // applies to unwrapped coordinates directly and no velocity jump ever appears in the state.
 #include <cmath>
 
@@ -44,7 +44,7 @@ class ShearBox {
   double length() const { return length_; }
   double volume() const { return length_ * length_ * length_; }
 
-  /// Minimum image of d = r_β − r_α at strain γ (MODEL.md §5, applied in this order).
+  /// Minimum image of d = r_β − r_α at strain γ (docs/model.md §5, applied in this order).
   Vec3 minimum_image(Vec3 d, double strain) const {
     if (!periodic_) return d;
     // Multiplied by 1/L rather than divided by L (a division's latency, three on the chain of
@@ -81,7 +81,7 @@ class ShearBox {
   bool periodic_;
 };
 
-/// Imposed simple shear, MODEL.md §1: U∞(r) = (y, 0, 0), Ω∞ = (0, 0, −½), E_xy = E_yx = ½.
+/// Imposed simple shear, docs/model.md §1: U∞(r) = (y, 0, 0), Ω∞ = (0, 0, −½), E_xy = E_yx = ½.
 inline Vec3 imposed_velocity(const Vec3& r) { return Vec3(r.y(), 0.0, 0.0); }
 inline Vec3 imposed_rotation() { return Vec3(0.0, 0.0, -0.5); }
 inline Mat3 imposed_strain_rate() {

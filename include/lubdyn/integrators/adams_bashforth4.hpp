@@ -1,5 +1,5 @@
 #pragma once
-// Fixed-step fourth-order Adams–Bashforth (MODEL.md §6, paper §2.3):
+// Fixed-step fourth-order Adams–Bashforth (docs/model.md §6, paper §2.3):
 //   x_{n+1} = x_n + Δγ (55 f_n − 59 f_{n−1} + 37 f_{n−2} − 9 f_{n−3}) / 24.
 // Start-up: the first three steps are classical RK4 (local error O(Δγ⁵)), so the start does
 // not spoil the global O(Δγ⁴) accuracy (AB1–AB3 would leave an O(Δγ²) error from step 1).

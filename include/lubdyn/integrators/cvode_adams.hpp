@@ -1,6 +1,6 @@
 #pragma once
 // Adaptive integration with CVODE's Adams–Moulton methods (non-stiff) and the fixed-point
-// nonlinear solver (NOTES.md: the default Newton iteration needs a linear solver we do not
+// nonlinear solver (docs/building.md: the default Newton iteration needs a linear solver we do not
 // have). This file and its .cpp are the only SUNDIALS-version-specific code (6.x).
 //
 // Per step (CV_ONE_STEP mode): model.begin_step() at the accepted state (springs' start-of-

@@ -2,7 +2,7 @@
 // The one interface through which integrators see the physical model.
 //
 // The state is a flat array (a SUNDIALS serial N_Vector's data): here the unwrapped particle
-// positions, 3 per particle. Strain plays the role of time (MODEL.md §1).
+// positions, 3 per particle. Strain plays the role of time (docs/model.md §1).
 #include <cstddef>
 #include <span>
 
@@ -18,7 +18,7 @@ class DynamicsModel {
   virtual void velocities(double strain, const double* x, double* dxdt) = 0;
 
   /// Same as velocities() at the accepted state that starts a step. The model keeps what the
-  /// spring update of end_step() needs from this evaluation (ΔU_t, |F_n|: MODEL.md §4 2–3).
+  /// spring update of end_step() needs from this evaluation (ΔU_t, |F_n|: docs/model.md §4 2–3).
   virtual void begin_step(double strain, const double* x, double* dxdt) = 0;
 
   /// The step from strain_old to strain_new has been accepted with state x_new: update the

@@ -78,7 +78,7 @@ PairConfig load_pair_config(const std::string& path);
 RunConfig parse_run_config(const nlohmann::json& root, const std::string& file);
 PairConfig parse_pair_config(const nlohmann::json& root, const std::string& file);
 
-/// N = round(φ L³ / (4π/3)) (MODEL.md §7).
+/// N = round(φ L³ / (4π/3)) (docs/model.md §7).
 int particle_count_for(double volume_fraction, double box_length);
 double volume_fraction_for(int count, double box_length);
 

@@ -1,5 +1,5 @@
 #pragma once
-// One interface for the mobility solve (D + Σ R) x = b of MODEL.md §2, with interchangeable
+// One interface for the mobility solve (D + Σ R) x = b of docs/model.md §2, with interchangeable
 // back-ends: CHOLMOD supernodal Cholesky (default), KLU, and block-Jacobi preconditioned CG.
 #include <memory>
 #include <stdexcept>

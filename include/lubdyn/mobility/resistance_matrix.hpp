@@ -1,5 +1,5 @@
 #pragma once
-// The 6N×6N resistance matrix D + Σ R_αβ of MODEL.md §2 on a fixed block sparsity pattern.
+// The 6N×6N resistance matrix D + Σ R_αβ of docs/model.md §2 on a fixed block sparsity pattern.
 //
 // The pattern holds a 6×6 block for every particle (drag) and for every neighbour-list pair,
 // whether or not the pair is inside the lubrication range at this instant: entries outside
@@ -8,7 +8,7 @@
 // crosses h = h_c (PERF.md: LF_DEM spends ~40% of its time re-analysing).
 //
 // Storage, block by block (36 values per block, row by row), in one of two layouts:
-// - upper (the default): A is symmetric (MODEL.md §2: R_βα = R_αβᵀ), so each pair k = (i, j)
+// - upper (the default): A is symmetric (docs/model.md §2: R_βα = R_αβᵀ), so each pair k = (i, j)
 //   keeps one block, (i, j), in pair order after the particles' diagonal blocks. Against both
 //   triangles this halves the values the assembly writes and each product streams (12 → 6 MB
 //   at N = 4000, where they no longer fit in the caches: docs/performance.md); the product on one
@@ -74,7 +74,7 @@ class ResistanceMatrix {
   std::span<const std::size_t> pairs_with_second_row(int row) const { return beta_pairs_.of(row); }
 
   /// Zero all values and put the Stokes drag on the diagonal: I for translation, (4/3) I for
-  /// rotation (MODEL.md §2, eq. 2.4).
+  /// rotation (docs/model.md §2, eq. 2.4).
   void reset_to_drag();
 
   /// Add the blocks of pair `pair_index` (index into the pairs given to set_pattern, whose

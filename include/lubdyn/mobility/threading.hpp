@@ -1,7 +1,7 @@
 #pragma once
 // Thread counts of the libraries under the mobility solve. Debian's CHOLMOD uses OpenMP
 // with a hard-coded num_threads(4) in places and OpenBLAS its own pool; on a 2-core machine
-// both must be capped or they oversubscribe (NOTES.md).
+// both must be capped or they oversubscribe (docs/building.md).
 namespace lubdyn::mobility {
 
 /// OpenMP at `threads` (≥ 1: the CG products, CHOLMOD's OpenMP loops) and OpenBLAS at one

@@ -1,6 +1,6 @@
 #pragma once
 // The suspension's equation of motion: from positions to velocities by one mobility solve
-// (MODEL.md §2), with lubrication (§3), Hertz contact and Cundall–Strack springs (§4) in a
+// (docs/model.md §2), with lubrication (§3), Hertz contact and Cundall–Strack springs (§4) in a
 // Lees–Edwards box or unbounded shear (§5). This is what the integrators see, through
 // integrators::DynamicsModel.
 #include <algorithm>
@@ -70,7 +70,7 @@ struct ModelCounters {
 /// by part: what `summary.json`'s `time_breakdown` reports.
 struct ModelTimes {
   double neighbour_list = 0.0;  // the list's displacement checks and rebuilds, A's pattern
-  double assembly = 0.0;        // A and the right-hand side (MODEL.md §2–4)
+  double assembly = 0.0;        // A and the right-hand side (docs/model.md §2–4)
   double mobility_solve = 0.0;  // the solve for the velocities, with its first guess
   double contacts = 0.0;        // step boundaries: kinematics, springs, onsets and losses (§4)
 };
@@ -218,7 +218,7 @@ class SuspensionModel final : public integrators::DynamicsModel {
     }
   };
   /// Evaluate what pair k = (α, β) adds to A and the right-hand side at (strain, x)
-  /// (MODEL.md §2–4) and hand it to `sink`: lubrication(blocks, strain forces, h, floored),
+  /// (docs/model.md §2–4) and hand it to `sink`: lubrication(blocks, strain forces, h, floored),
   /// normal_force(Hertz force on α), spring_force(friction on α, torque on both). Returns
   /// the gap (≤ −2: coincident, and nothing was handed on).
   template <class Sink>
@@ -234,7 +234,7 @@ class SuspensionModel final : public integrators::DynamicsModel {
   int register_new_contacts(double strain, const double* x);
   /// Add contacts with ξ = 0 for these listed pairs (sorted here, added in list order).
   int add_contacts(std::vector<std::size_t>& listed);
-  /// The spring update of MODEL.md §4 steps 2–4 for contact c at the step's end (geometry g).
+  /// The spring update of docs/model.md §4 steps 2–4 for contact c at the step's end (geometry g).
   void update_spring(Contact& c, const PairGeometry& g, double dstrain) const;
   /// contact_of_pair_ for the current list and map (a no-op when it is up to date).
   void refresh_contact_index();

@@ -1,6 +1,6 @@
 #pragma once
 // Hertzian normal contact between rough spheres and the Cundall–Strack tangential spring
-// (MODEL.md §4, paper eqs. 2.6–2.15). Pure functions of a pair state; no I/O.
+// (docs/model.md §4, paper eqs. 2.6–2.15). Pure functions of a pair state; no I/O.
 #include <cmath>
 
 #include "lubdyn/geometry/vec3.hpp"
@@ -63,7 +63,7 @@ struct SpringUpdate {
   FrictionRegime regime;
 };
 
-/// One Cundall–Strack step for a contact that persists (MODEL.md §4 steps 2–4):
+/// One Cundall–Strack step for a contact that persists (docs/model.md §4 steps 2–4):
 /// ξ̃ = ξ + ΔU_t Δγ with ΔU_t and |F_n| from the start of the step; |ξ| = min(|ξ̃|, μ|F_n|/k_t);
 /// then rotate into the tangent plane of the new normal keeping |ξ|.
 /// Regime: static below the cap, dynamic at it (none when μ = 0 and ξ stays 0).

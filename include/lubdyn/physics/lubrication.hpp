@@ -1,15 +1,15 @@
 #pragma once
-// Leading-order pairwise lubrication between equal spheres (MODEL.md §3, corrected table).
+// Leading-order pairwise lubrication between equal spheres (docs/model.md §3, corrected table).
 //
 // Ordering of the 12 generalised coordinates used everywhere in lubdyn (per particle, so it
 // maps directly onto the 6N mobility system): (Ũ_α, Ω̃_α, Ũ_β, Ω̃_β) for velocities and
-// (F_α, T_α, F_β, T_β) for forces. MODEL.md writes the same matrix in the order
+// (F_α, T_α, F_β, T_β) for forces. docs/model.md writes the same matrix in the order
 // (α, β translations, then α, β rotations); the entries are identical.
 #include "lubdyn/geometry/vec3.hpp"
 
 namespace lubdyn::physics {
 
-/// The scalar functions of the table in MODEL.md §3 at gap h (X = g/h, Y = g·ln(1/h)).
+/// The scalar functions of the table in docs/model.md §3 at gap h (X = g/h, Y = g·ln(1/h)).
 /// Index 11 = αα, 22 = ββ, 12 = αβ, 21 = βα.
 struct LubricationScalars {
   double XA11, XA12;            // X^A_ββ = X^A_αα, X^A_βα = X^A_αβ
@@ -39,7 +39,7 @@ Eigen::Matrix<double, 12, 12> lubrication_resistance_dense(const Vec3& n, double
 Eigen::Matrix<double, 12, 1> lubrication_strain_forces(const Vec3& n, double h, const Mat3& E);
 
 /// Lubrication is evaluated at max(h, floor) so that touching or overlapping surfaces never
-/// give an infinite or negative resistance (MODEL.md §3, gap guard).
+/// give an infinite or negative resistance (docs/model.md §3, gap guard).
 struct GapGuard {
   double floor;
   double effective_gap(double h) const { return h > floor ? h : floor; }

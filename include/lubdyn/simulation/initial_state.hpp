@@ -1,5 +1,5 @@
 #pragma once
-// Initial configurations (MODEL.md §7): random sequential placement without overlap, or a
+// Initial configurations (docs/model.md §7): random sequential placement without overlap, or a
 // CSV file of positions.
 #include <cstdint>
 #include <string>
@@ -26,7 +26,7 @@ Placement random_sequential_placement(int count, double box_length, double place
 int remove_overlaps(std::vector<double>& positions, double box_length, double target_gap,
                     int max_sweeps = 100000);
 
-/// Placement radius for volume fraction φ. MODEL.md §7 asks for 0.8 at φ ≥ 0.45; full-radius
+/// Placement radius for volume fraction φ. docs/model.md §7 asks for 0.8 at φ ≥ 0.45; full-radius
 /// random sequential addition jams near φ ≈ 0.38, so lubdyn uses 0.8 from φ = 0.35 up.
 double placement_radius_for(double volume_fraction);
 

@@ -1,5 +1,5 @@
 #pragma once
-// `lubdyn pair`: two spheres in unbounded simple shear (paper §3, MODEL.md §8 last item).
+// `lubdyn pair`: two spheres in unbounded simple shear (paper §3, docs/model.md §8 last item).
 #include <string>
 #include <vector>
 
@@ -9,7 +9,7 @@
 
 namespace lubdyn::simulation {
 
-/// One output row of pair.csv (INTERFACE.md columns).
+/// One output row of pair.csv (columns: docs/model.md §8).
 struct PairRow {
   double strain;
   double x, y, z;        // r_β − r_α

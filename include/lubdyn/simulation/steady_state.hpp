@@ -1,5 +1,5 @@
 #pragma once
-// Steady-state detection for `run.warmup_strain = "auto"` (MODEL.md §7: the contacts per
+// Steady-state detection for `run.warmup_strain = "auto"` (docs/model.md §7: the contacts per
 // particle reach a plateau).
 //
 // Criterion: the signal is averaged over consecutive windows of width W in strain (each window
