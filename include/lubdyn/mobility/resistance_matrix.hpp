@@ -5,7 +5,7 @@
 // whether or not the pair is inside the lubrication range at this instant: entries outside
 // the range are stored as explicit zeros. The pattern (and with it the solvers' symbolic
 // analysis) therefore changes only when the neighbour list is rebuilt, not every time a pair
-// crosses h = h_c (PERF.md: LF_DEM spends ~40% of its time re-analysing).
+// crosses h = h_c (docs/performance.md: LF_DEM spends ~40% of its time re-analysing).
 //
 // Storage, block by block (36 values per block, row by row), in one of two layouts:
 // - upper (the default): A is symmetric (docs/model.md §2: R_βα = R_αβᵀ), so each pair k = (i, j)
