@@ -23,6 +23,7 @@ add_library(lubdyn_core
   integrators/cvode_adams.cpp
   io/config_reader.cpp
   io/run_config.cpp
+  io/config_defaults.cpp
   io/output_files.cpp
   io/h5md_writer.cpp
   io/checkpoint.cpp

@@ -2,6 +2,10 @@
 #include <gtest/gtest.h>
 
 #include "cli_helpers.hpp"
+#include <fstream>
+#include <sstream>
+
+#include "lubdyn/io/config_defaults.hpp"
 #include "lubdyn/io/config_reader.hpp"
 #include "lubdyn/io/run_config.hpp"
 
@@ -32,7 +36,7 @@ std::string first_error(const json& config) {
 TEST(Config, ValidConfigResolvesDefaults) {
   const io::RunConfig c = io::parse_run_config(valid_run(), "cfg.json");
   EXPECT_EQ(c.particles.count, io::particle_count_for(0.3, 12.0));
-  EXPECT_EQ(c.model.solver.kind, mobility::SolverKind::cholmod);
+  EXPECT_EQ(c.model.solver.kind, mobility::SolverKind::cg);  // solver.kind "auto"
   EXPECT_DOUBLE_EQ(c.model.lubrication_cutoff, 0.5);
   EXPECT_DOUBLE_EQ(c.model.gap_floor, 1e-6);
   EXPECT_DOUBLE_EQ(c.model.contact.delta, 0.05 * 0.002);
@@ -130,6 +134,95 @@ TEST(Config, KeysOfTheOtherIntegratorOrSolverAreRefused) {
   json o = valid_run();
   o["solver"] = {{"kind", "cholmod"}, {"schwarz", "additive"}};
   EXPECT_NE(first_error(o).find("solver.schwarz: only used with solver.kind = \"cg\""), std::string::npos);
+}
+
+// solver.kind "auto" (the default): a many-body AB4 run gets the near-contact CG with
+// subdomains and a CHOLMOD fallback; CVODE and pair collisions get CHOLMOD; the CG keys are
+// refused with auto (they would be silently ignored otherwise). summary.json's
+// solver_choice names what was chosen.
+TEST(Config, AutoSolverChoosesByRunKind) {
+  json c = valid_run();
+  const io::RunConfig run = io::parse_run_config(c, "cfg.json");
+  EXPECT_EQ(run.model.solver.kind, mobility::SolverKind::cg);
+  EXPECT_EQ(run.model.solver.cg_preconditioner, mobility::CgPreconditioner::near_contact);
+  EXPECT_DOUBLE_EQ(run.model.solver.cg_tolerance, 1e-6);
+  EXPECT_EQ(run.model.solver.subdomain_size, 100);
+  EXPECT_TRUE(run.model.solver.fallback_to_direct);
+  EXPECT_EQ(run.solver_choice.at("requested"), "auto");
+  EXPECT_EQ(run.solver_choice.at("kind"), "cg");
+  EXPECT_EQ(run.solver_choice.at("subdomain_size"), 100);
+  EXPECT_FALSE(run.solver_choice.at("reason").get<std::string>().empty());
+
+  json cvode = valid_run();
+  cvode["integrator"] = {{"kind", "cvode"}};
+  EXPECT_EQ(io::parse_run_config(cvode, "cfg.json").model.solver.kind, mobility::SolverKind::cholmod);
+  const io::PairConfig pair = io::parse_pair_config(json::parse(R"({"contact": {"roughness": 0.002, "friction": 0}})"), "p.json");
+  EXPECT_EQ(pair.model.solver.kind, mobility::SolverKind::cholmod);
+  EXPECT_EQ(pair.solver_choice.at("kind"), "cholmod");
+
+  json refused = valid_run();
+  refused["solver"] = {{"kind", "auto"}, {"tolerance", 1e-8}};
+  EXPECT_NE(first_error(refused).find("solver.tolerance: solver.kind = \"auto\" chooses it"), std::string::npos)
+      << first_error(refused);
+  json explicit_choice = valid_run();
+  explicit_choice["solver"] = {{"kind", "cholmod"}};
+  const auto chosen = io::parse_run_config(explicit_choice, "cfg.json");
+  EXPECT_EQ(chosen.model.solver.kind, mobility::SolverKind::cholmod);
+  EXPECT_EQ(chosen.solver_choice.at("requested"), "cholmod");
+  EXPECT_FALSE(chosen.solver_choice.contains("reason"));
+}
+
+// integrator.dt defaults by roughness to the validated AB4 steps; below the smallest ε
+// validated there is no default, and the error names the key.
+TEST(Config, StepDefaultsByRoughness) {
+  json c = valid_run();
+  c["integrator"].erase("dt");
+  for (const auto& rule : io::defaults::ab4_step_rules()) {
+    c["contact"]["roughness"] = rule.roughness_from;
+    EXPECT_DOUBLE_EQ(io::parse_run_config(c, "cfg.json").integrator.dt, rule.dt) << rule.roughness_from;
+  }
+  const auto& rules = io::defaults::ab4_step_rules();
+  ASSERT_GE(rules.size(), 2u);
+  c["contact"]["roughness"] = 0.5 * (rules[0].roughness_from + rules[1].roughness_from);
+  EXPECT_DOUBLE_EQ(io::parse_run_config(c, "cfg.json").integrator.dt, rules[0].dt);
+  c["contact"]["roughness"] = 0.5 * rules[0].roughness_from;
+  EXPECT_EQ(first_error(c).rfind("cfg.json: integrator.dt: no validated default step", 0), 0u) << first_error(c);
+  c["integrator"]["dt"] = 1e-4;
+  EXPECT_EQ(first_error(c), "");
+}
+
+/// The default column of configs/README.md for `section.key`, or "" if the row is missing.
+std::string readme_default(const std::string& text, const std::string& section, const std::string& key) {
+  std::istringstream in(text);
+  std::string line, current;
+  while (std::getline(in, line)) {
+    if (line.rfind("## ", 0) == 0) current = line;
+    if (current.find("`" + section + "`") == std::string::npos || line.rfind("| `" + key + "` |", 0) != 0) continue;
+    std::vector<std::string> cells;
+    std::size_t from = 1;
+    for (std::size_t bar; (bar = line.find(" | ", from)) != std::string::npos; from = bar + 3)
+      cells.push_back(line.substr(from, bar - from));
+    return cells.size() >= 3 ? cells[2] : "";
+  }
+  return "";
+}
+
+// The defaults that depend on the state point are stated once in code
+// (io::defaults::documented_defaults, which the reader uses) and in configs/README.md's
+// tables: the two must say the same, so a changed default fails here until the guide says so.
+TEST(Config, ReadmeStatesTheDefaultsOfTheTable) {
+  std::ifstream in(std::string(LUBDYN_SOURCE_DIR) + "/configs/README.md");
+  ASSERT_TRUE(in) << "configs/README.md not found";
+  std::stringstream text;
+  text << in.rdbuf();
+  for (const auto& d : io::defaults::documented_defaults())
+    EXPECT_EQ(readme_default(text.str(), d.section, d.key), d.text) << d.section << "." << d.key;
+  // And the reader resolves what the table says for a config that sets none of them.
+  json c = valid_run();
+  c["integrator"].erase("dt");
+  const auto run = io::parse_run_config(c, "cfg.json");
+  EXPECT_EQ(run.resolved.at("solver").at("kind"), "auto");
+  EXPECT_EQ(run.resolved.at("integrator").at("kind"), "ab4");
 }
 
 TEST(Config, MissingRequiredKeyAndBothCountAndFraction) {

@@ -31,10 +31,13 @@ namespace {
 
 namespace fs = std::filesystem;
 
+/// CHOLMOD by name (not the automatic choice): the signal tests' timing margins were measured
+/// with it, and the near-contact CG has tests of its own below.
 nlohmann::json config_for(const fs::path& out, const nlohmann::json& integrator) {
   return {{"particles", {{"volume_fraction", 0.3}, {"box_length", 11.2}, {"seed", 2}}},
           {"contact", {{"roughness", 0.002}, {"friction", 0.5}}},
           {"integrator", integrator},
+          {"solver", {{"kind", "cholmod"}}},
           {"run", {{"warmup_strain", 0.1}, {"strain", 0.5}, {"sample_interval", 0.05}, {"checkpoint_interval", 0.1}}},
           {"output", {{"dir", out.string()}, {"contacts", true}}}};
 }

@@ -4,6 +4,7 @@
 #include <filesystem>
 #include <numbers>
 
+#include "lubdyn/io/config_defaults.hpp"
 #include "lubdyn/io/config_reader.hpp"
 
 namespace lubdyn::io {
@@ -14,9 +15,28 @@ bool is_whole_multiple(double value, double step) {
   return std::abs(ratio - std::round(ratio)) <= 1e-6 * std::max(1.0, ratio);
 }
 
+/// What `solver.kind = "auto"` resolved to, for summary.json.
+nlohmann::json describe_solver_choice(const mobility::SolverOptions& s, bool automatic, const std::string& reason) {
+  nlohmann::json j = {{"requested", automatic ? "auto" : mobility::to_string(s.kind)}, {"kind", mobility::to_string(s.kind)}};
+  if (s.kind == mobility::SolverKind::cg) {
+    const bool near = s.cg_preconditioner == mobility::CgPreconditioner::near_contact;
+    j["preconditioner"] = near ? "near_contact" : "block_jacobi";
+    j["tolerance"] = s.cg_tolerance;
+    j["fallback"] = s.fallback_to_direct ? "cholmod" : "none";
+    if (near) {
+      j["coupling_gap"] = s.coupling_gap;
+      j["subdomain_size"] = s.subdomain_size;
+      if (s.subdomain_size > 0)
+        j["schwarz"] = s.schwarz == mobility::SchwarzSweep::multiplicative ? "multiplicative" : "additive";
+    }
+  }
+  if (automatic) j["reason"] = reason;
+  return j;
+}
+
 /// Sections shared by `run` and `pair`: contact, lubrication, neighbour_list, integrator,
-/// solver, output.
-void read_common(ConfigReader& r, CommonConfig& c, const std::string& default_output_dir) {
+/// solver, output. `many_body`: a `run` (the automatic solver choice differs for pairs).
+void read_common(ConfigReader& r, CommonConfig& c, const std::string& default_output_dir, bool many_body) {
   for (const char* s : {"contact", "lubrication", "neighbour_list", "integrator", "solver", "output"})
     r.declare_section(s);
 
@@ -55,14 +75,24 @@ void read_common(ConfigReader& r, CommonConfig& c, const std::string& default_ou
     r.reject_if_present("integrator", "dt", "only used with integrator.kind = \"ab4\"");
   } else {
     c.integrator.kind = IntegratorKind::ab4;
-    c.integrator.dt = r.number("integrator", "dt", 2e-4, {0.0, 0.1, false, true});
+    const auto validated_dt = defaults::ab4_step_for(roughness);
+    if (!validated_dt && !r.has("integrator", "dt"))
+      r.error("integrator.dt", "no validated default step below contact.roughness = " +
+                                   std::to_string(defaults::ab4_step_rules().front().roughness_from) +
+                                   " (stiffer springs need a smaller step): set integrator.dt");
+    c.integrator.dt = r.number("integrator", "dt", validated_dt.value_or(1e-4), {0.0, 0.1, false, true});
     c.model.events = model::EventSet::none;
     for (const char* k : {"rtol", "atol", "max_order", "max_step", "events"})
       r.reject_if_present("integrator", k, "only used with integrator.kind = \"cvode\"");
   }
 
-  const std::string solver = r.choice("solver", "kind", "cholmod", {"cholmod", "klu", "cg"});
-  if (solver == "cg") {
+  const std::string solver = r.choice("solver", "kind", "auto", {"auto", "cholmod", "klu", "cg"});
+  const bool many_body_ab4 = many_body && integrator == "ab4";
+  if (solver == "auto") {
+    c.model.solver = defaults::auto_solver(many_body_ab4);
+    for (const char* k : {"tolerance", "max_iterations", "fallback", "preconditioner", "coupling_gap", "subdomain_size", "schwarz"})
+      r.reject_if_present("solver", k, "solver.kind = \"auto\" chooses it; set solver.kind to choose it yourself");
+  } else if (solver == "cg") {
     c.model.solver.kind = mobility::SolverKind::cg;
     c.model.solver.cg_tolerance = r.number("solver", "tolerance", 1e-10, Range::open(0.0, 1.0));
     c.model.solver.cg_max_iterations =
@@ -92,6 +122,8 @@ void read_common(ConfigReader& r, CommonConfig& c, const std::string& default_ou
       r.reject_if_present("solver", k, "only used with solver.kind = \"cg\"");
   }
 
+  c.solver_choice = describe_solver_choice(c.model.solver, solver == "auto", defaults::auto_solver_reason(many_body_ab4));
+
   c.output.dir = r.string("output", "dir", default_output_dir);
   if (c.output.dir.empty()) r.error("output.dir", "must not be empty");
   c.output.velocities = r.boolean("output", "velocities", true);
@@ -113,7 +145,7 @@ RunConfig parse_run_config(const nlohmann::json& root, const std::string& file) 
   ConfigReader r(file, root);
   RunConfig c;
   c.file = file;
-  read_common(r, c, "out/run");
+  read_common(r, c, "out/run", true);
   r.declare_section("particles");
   r.declare_section("run");
 
@@ -189,7 +221,7 @@ PairConfig parse_pair_config(const nlohmann::json& root, const std::string& file
   ConfigReader r(file, root);
   PairConfig c;
   c.file = file;
-  read_common(r, c, "out/pair");
+  read_common(r, c, "out/pair", false);
   r.declare_section("pair");
   const auto sep = r.number_array("pair", "initial_separation", 3, std::vector<double>{-4.0, 0.3, 0.0});
   std::copy(sep.begin(), sep.end(), c.initial_separation.begin());

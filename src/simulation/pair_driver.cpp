@@ -171,6 +171,7 @@ PairResult run_pair(const io::PairConfig& config, const PairOptions& options) {
       {"integrator", integrator->name()},
       {"integrator_statistics", integrator_statistics(*integrator)},
       {"integrator_config", config.resolved.at("integrator")},
+      {"solver_choice", config.solver_choice},
       {"steps", integrator->stats().steps},
       {"mobility_solves", model.counters().mobility_solves},
       {"gap_floor_uses", model.counters().gap_floor_uses},

@@ -468,6 +468,7 @@ class RunDriver {
         {"integrator_statistics", integrator_statistics(*integrator_)},
         {"integrator_config", config_.resolved.at("integrator")},
         {"solver", mobility::to_string(config_.model.solver.kind)},
+        {"solver_choice", config_.solver_choice},
         {"threads", options_.threads},
         {"frames", writer_->frames()},
         {"contacts_per_particle_mean", config_.run.strain > 0 ? progress_.contacts_integral / config_.run.strain : 0.0},

@@ -57,6 +57,7 @@ struct CommonConfig {
   IntegratorConfig integrator;
   OutputConfig output;
   nlohmann::json resolved;  // the config with all defaults, as written to the outputs
+  nlohmann::json solver_choice;  // the solve used, and why when solver.kind = "auto" (summary.json)
   std::string file;
 };
 
