@@ -108,5 +108,55 @@ TEST(Contact, ModelResetsSpringAtContactLoss) {
   EXPECT_EQ(m.counters().contact_losses, 1);
 }
 
+// CVODE: a contact lost while its spring is loaded (k_t|ξ| ≠ 0: the cap was applied with
+// F_n at the start of the step) drops a finite force, a jump of the right-hand side, so
+// handle_events must ask for a restart; an unloaded spring's loss is continuous and must not.
+TEST(Contact, LossOfALoadedSpringRestartsCvode) {
+  for (const double spring : {1e-4, 0.0}) {
+    auto params = testing::paper_parameters(2e-3, 0.5);
+    model::SuspensionModel m(geometry::ShearBox::unbounded(), 2, params);
+    const Vec3 n = Vec3(-1.0, 1.0, 0.0).normalized();
+    double x[6] = {0, 0, 0, 0, 0, 0}, v[6];
+    const Vec3 rb = (2.0 + 3e-3) * n;  // in contact (h ≤ 2ε = 4e-3)
+    x[3] = rb.x();
+    x[4] = rb.y();
+    m.initialize_contacts(0.0, x);
+    ASSERT_EQ(m.contacts().size(), 1u);
+    m.set_contact_spring(0, 1, spring * Vec3(0, 0, 1));
+    m.begin_step(0.0, x, v);
+    // Slots of (contact root, cutoff root) per listed pair, with spare slots: the one pair is slot 0.
+    ASSERT_GE(m.event_count(), 2);
+    std::vector<int> rising_contact_root(static_cast<std::size_t>(m.event_count()), 0);
+    rising_contact_root[0] = 1;
+    EXPECT_EQ(m.handle_events(0.0, x, rising_contact_root), spring > 0.0) << spring;
+    EXPECT_TRUE(m.contacts().empty());
+    EXPECT_EQ(m.counters().spring_loss_restarts, spring > 0.0 ? 1 : 0);
+  }
+}
+
+// The run's overlap check reads min_gap() after each step: it must be the gap of the state
+// the step reached, not of the step's assembly at x_n (a step that moves a pair into a deep
+// overlap would otherwise pass the check, and on the last step never be seen).
+TEST(Contact, MinGapIsThatOfTheStateTheStepReached) {
+  auto params = testing::paper_parameters(2e-3, 0.5);
+  model::SuspensionModel m(geometry::ShearBox::unbounded(), 2, params);
+  const Vec3 n = Vec3(-1.0, 1.0, 0.0).normalized();
+  double x[6] = {0, 0, 0, 0, 0, 0}, v[6];
+  auto place = [&](double h) {
+    const Vec3 rb = (2.0 + h) * n;
+    x[3] = rb.x();
+    x[4] = rb.y();
+    x[5] = rb.z();
+  };
+  place(0.1);
+  m.initialize_contacts(0.0, x);
+  m.begin_step(0.0, x, v);
+  EXPECT_NEAR(m.min_gap(), 0.1, 1e-12);
+  place(-0.2);
+  m.end_step(0.0, 2e-4, x);
+  EXPECT_NEAR(m.min_gap(), -0.2, 1e-12);
+  EXPECT_EQ(m.min_gap_pair(), std::make_pair(0, 1));
+}
+
 }  // namespace
 }  // namespace lubdyn

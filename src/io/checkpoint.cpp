@@ -43,7 +43,7 @@ void write_file(const std::string& path, const Checkpoint& c) {
   hdf5::write_dataset<std::int64_t>(model, "counters",
                                     {k.mobility_solves, k.gap_floor_uses, k.cg_iterations, k.contact_onsets,
                                      k.contact_losses, k.cutoff_crossings, k.solver_fallbacks,
-                                     k.preconditioner_factorizations},
+                                     k.preconditioner_factorizations, k.spring_loss_restarts},
                                     {});
   hdf5::write_dataset(model, "neighbour_reference", m.neighbour_reference, {});
   hdf5::write_dataset<double>(model, "neighbour_reference_strain", {m.neighbour_reference_strain}, {});
@@ -120,9 +120,10 @@ Checkpoint read_checkpoint(const std::string& path) {
                                   Vec3(springs[3 * k], springs[3 * k + 1], springs[3 * k + 2]),
                                   static_cast<int>(regimes[k])});
     const auto counters = hdf5::read_dataset<std::int64_t>(model, "counters");
-    if (counters.size() != 8) throw CheckpointError("model counters have the wrong size");
-    c.model.counters = {counters[0], counters[1], counters[2], counters[3],
-                        counters[4], counters[5], counters[6], counters[7]};
+    // 8 counters before spring_loss_restarts was added: such checkpoints still resume.
+    if (counters.size() != 8 && counters.size() != 9) throw CheckpointError("model counters have the wrong size");
+    c.model.counters = {counters[0], counters[1], counters[2], counters[3], counters[4],
+                        counters[5], counters[6], counters[7], counters.size() > 8 ? counters[8] : 0};
     c.model.neighbour_reference = hdf5::read_dataset<double>(model, "neighbour_reference");
     c.model.neighbour_reference_strain = hdf5::read_dataset<double>(model, "neighbour_reference_strain").at(0);
     c.model.neighbour_builds = hdf5::read_dataset<std::int64_t>(model, "neighbour_builds").at(0);

@@ -13,6 +13,7 @@
 #include <omp.h>
 
 #include <algorithm>
+#include <limits>
 
 #include "lubdyn/model/suspension_model.hpp"
 #include "lubdyn/model/scoped_seconds.hpp"
@@ -38,6 +39,8 @@ template <class Body>
 void SuspensionModel::for_each_pair_by_rows(Body body) {
   const int threads = resistance_.layout() == mobility::MatrixLayout::full ? omp_get_max_threads() : 1;
   if (static_cast<int>(found_by_thread_.size()) < threads) found_by_thread_.resize(static_cast<std::size_t>(threads));
+  if (static_cast<int>(smallest_by_thread_.size()) < threads)
+    smallest_by_thread_.resize(static_cast<std::size_t>(threads));
   if (threads == 1) {
     const std::size_t count = neighbours_.pairs().size();
     for (std::size_t k = 0; k < count; ++k) body(k, 0);
@@ -93,6 +96,7 @@ void SuspensionModel::end_step(double strain_old, double strain_new, const doubl
   const ScopedSeconds timed(times_.contacts);
   refresh_contact_index();
   const auto& pairs = neighbours_.pairs();
+  bool gap_recorded = false;
   if (!all_contacts_indexed()) {
     // A contact outside the list (set by hand, or beyond the range after a rebuild): the
     // persisting contacts from the map, as below, then the onsets.
@@ -112,9 +116,12 @@ void SuspensionModel::end_step(double strain_old, double strain_new, const doubl
     // One pass over the listed pairs. Persisting contacts: spring update (docs/model.md §4 steps
     // 2–4); losses (step 5) and onsets (step 1, ξ = 0) noted for the pass after.
     for (auto& found : found_by_thread_) found.clear();
+    for (auto& smallest : smallest_by_thread_) smallest = {std::numeric_limits<double>::infinity(), pairs.size()};
     std::vector<std::size_t> lost;
     for_each_pair_by_rows([&](std::size_t k, int thread) {
       const PairGeometry g = pair_geometry(pairs[k].i, pairs[k].j, x_new, strain_new);
+      auto& smallest = smallest_by_thread_[static_cast<std::size_t>(thread)];
+      if (g.gap < smallest.first || (g.gap == smallest.first && k < smallest.second)) smallest = {g.gap, k};
       Contact* c = contact_of_pair_[k];
       const bool touching = law.in_contact(g.gap);
       if (c && touching)
@@ -132,8 +139,31 @@ void SuspensionModel::end_step(double strain_old, double strain_new, const doubl
       ++counters_.contact_losses;
     }
     counters_.contact_onsets += add_contacts(onsets);
+    // The overlap check reads the gap of the state just reached, not of the last assembly
+    // (x_n): the smallest over the threads, ties to the first listed pair, as on one thread.
+    std::pair<double, std::size_t> smallest{std::numeric_limits<double>::infinity(), pairs.size()};
+    for (const auto& s : smallest_by_thread_)
+      if (s.first < smallest.first || (s.first == smallest.first && s.second < smallest.second)) smallest = s;
+    if (smallest.second < pairs.size()) {
+      min_gap_ = smallest.first;
+      min_gap_pair_ = {pairs[smallest.second].i, pairs[smallest.second].j};
+      gap_recorded = true;
+    }
   }
+  if (!gap_recorded) record_min_gap(strain_new, x_new);
   sync_event_slots();
+}
+
+void SuspensionModel::record_min_gap(double strain, const double* x) {
+  min_gap_ = std::numeric_limits<double>::infinity();
+  min_gap_pair_ = {-1, -1};
+  for (const auto& pr : neighbours_.pairs()) {
+    const double gap = pair_geometry(pr.i, pr.j, x, strain).gap;
+    if (gap < min_gap_) {
+      min_gap_ = gap;
+      min_gap_pair_ = {pr.i, pr.j};
+    }
+  }
 }
 
 int SuspensionModel::add_contacts(std::vector<std::size_t>& listed) {

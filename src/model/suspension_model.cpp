@@ -409,12 +409,20 @@ bool SuspensionModel::handle_events(double /*strain*/, const double* /*x*/, std:
       contacts_.emplace(key, c);
       contact_index_stale_ = true;
       ++counters_.contact_onsets;
-    } else if (contact_root > 0 && contacts_.erase(key)) {  // rising: loss, spring forgotten
+    } else if (const auto lost = contact_root > 0 ? contacts_.find(key) : contacts_.end(); lost != contacts_.end()) {
+      // Rising: loss, spring forgotten. The Hertz force vanishes at h = 2ε, but the spring
+      // keeps the length capped at the start of the step, so dropping k_t ξ ≠ 0 is a jump of
+      // the right-hand side: CVODE's history must restart there.
+      if (lost->second.spring.squaredNorm() > 0.0) {
+        jump = true;
+        ++counters_.spring_loss_restarts;
+      }
+      contacts_.erase(lost);
       contact_index_stale_ = true;
       ++counters_.contact_losses;
     }
-    // Contact events need no restart: the Hertz force and the capped spring force both
-    // vanish at h = 2ε. The lubrication cutoff does: R jumps from its value at h_c to 0.
+    // Onsets need no restart (ξ = 0 and the Hertz force starts from 0). The lubrication
+    // cutoff does: R jumps from its value at h_c to 0.
     if (per_slot == 2 && found[per_slot * s + 1] != 0) {
       jump = true;
       ++counters_.cutoff_crossings;

@@ -479,6 +479,7 @@ class RunDriver {
         {"contact_onsets", counters.contact_onsets},
         {"contact_losses", counters.contact_losses},
         {"cutoff_crossings_located", counters.cutoff_crossings},
+        {"spring_loss_restarts", counters.spring_loss_restarts},
         {"solver_fallbacks", counters.solver_fallbacks},
         {"neighbour_list_builds", model_->neighbour_list().builds()},
         {"placement_radius", placement_radius_},

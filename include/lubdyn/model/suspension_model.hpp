@@ -64,6 +64,7 @@ struct ModelCounters {
   std::int64_t cutoff_crossings = 0;  // located by events (CVODE)
   std::int64_t solver_fallbacks = 0;  // CG solves redone by CHOLMOD (solver.fallback)
   std::int64_t preconditioner_factorizations = 0;  // near-contact CG
+  std::int64_t spring_loss_restarts = 0;  // CVODE restarts at the loss of a loaded spring
 };
 
 /// Wall seconds of the model's work since it was made (this process only; not checkpointed),
@@ -161,7 +162,8 @@ class SuspensionModel final : public integrators::DynamicsModel {
   Vec3 angular_velocity(int i) const;
   /// Smallest gap among neighbour pairs at (strain, x), without a solve.
   double minimum_gap(double strain, const double* x);
-  /// Smallest gap among neighbour pairs in the most recent evaluation, and that pair.
+  /// Smallest gap among neighbour pairs at the latest state seen — the end of the last step
+  /// (end_step), or a later evaluation — and that pair.
   double min_gap() const { return min_gap_; }
   std::pair<int, int> min_gap_pair() const { return min_gap_pair_; }
   /// Contacts registered at the last step boundary.
@@ -232,6 +234,8 @@ class SuspensionModel final : public integrators::DynamicsModel {
   void evaluate(double strain, const double* x, double* dxdt);
   /// Add every listed pair with h ≤ 2ε that is not yet a contact, with ξ = 0. Returns how many.
   int register_new_contacts(double strain, const double* x);
+  /// min_gap_ and its pair at (strain, x), over the listed pairs.
+  void record_min_gap(double strain, const double* x);
   /// Add contacts with ξ = 0 for these listed pairs (sorted here, added in list order).
   int add_contacts(std::vector<std::size_t>& listed);
   /// The spring update of docs/model.md §4 steps 2–4 for contact c at the step's end (geometry g).
@@ -274,6 +278,7 @@ class SuspensionModel final : public integrators::DynamicsModel {
   std::int64_t contact_index_build_ = -1;
   bool contact_index_stale_ = true;
   std::vector<std::vector<std::size_t>> found_by_thread_;  // losses and onsets, per thread
+  std::vector<std::pair<double, std::size_t>> smallest_by_thread_;  // end_step: (gap, listed pair)
   double min_gap_ = 0.0;
   std::pair<int, int> min_gap_pair_{-1, -1};
   std::unique_ptr<mobility::MobilitySolver> fallback_solver_;  // CHOLMOD when CG fails
