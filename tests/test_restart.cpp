@@ -444,6 +444,25 @@ TEST_F(Restart, ResumeWithChangedConfigOrWithoutCheckpointIsRefused) {
   EXPECT_NE(n.err.find("no checkpoint to resume from"), std::string::npos) << n.err;
 }
 
+// The box's edge matrix carries the Lees–Edwards tilt γL mod L (the image shift, in [0, L)),
+// not γL: at strain 1.25 the tilt is 0.25 L, while the offset observable keeps γL.
+TEST_F(Restart, BoxTiltIsTheImageShiftModuloTheBox) {
+  auto c = config_for(base_ / "tilted", {{"kind", "ab4"}, {"dt", 2e-4}});
+  c["solver"] = {{"kind", "auto"}};
+  c["run"] = {{"warmup_strain", 0}, {"strain", 1.25}, {"sample_interval", 0.25}, {"checkpoint_interval", 2}};
+  testing::write_text(base_ / "tilted.json", c.dump());
+  ASSERT_EQ(testing::run_lubdyn("run --quiet " + (base_ / "tilted.json").string(), base_).status, 0);
+  const auto edges = read_all(base_ / "tilted" / "trajectory.h5", "/particles/all/box/edges/value");
+  const auto offset = read_all(base_ / "tilted" / "trajectory.h5", "/observables/lees_edwards_offset/value");
+  ASSERT_EQ(edges.size(), 6u * 9u);
+  const double l = 11.2;
+  for (std::size_t k = 0; k < 6; ++k) {
+    const double strain = 0.25 * static_cast<double>(k);
+    EXPECT_NEAR(edges[9 * k + 3], l * (strain - std::floor(strain)), 1e-9) << "frame " << k;
+    EXPECT_NEAR(offset[k], l * strain, 1e-9) << "frame " << k;
+  }
+}
+
 // The H5MD 1.1 layout, read back with the HDF5 API.
 TEST_F(Restart, H5mdLayout) {
   const fs::path file = base_ / "uninterrupted" / "trajectory.h5";

@@ -6,6 +6,7 @@
 // file is flushed and the attribute /h5md/lubdyn_committed_frames updated: a reader of a
 // file whose writer was killed trusts that count (the frame in flight may be incomplete).
 #include <array>
+#include <cmath>
 #include <stdexcept>
 #include <vector>
 
@@ -136,9 +137,11 @@ class H5mdWriter final : public TrajectoryWriter {
     contacts_.append(f.step, f.strain, &f.contacts_per_particle);
     gap_floor_.append(f.step, f.strain, &f.gap_floor_uses);
     if (periodic()) {
-      // Sheared cell: edge vectors as rows (L,0,0), (γL,L,0), (0,0,L); offset γL.
+      // Sheared cell: edge vectors as rows (L,0,0), (tilt,L,0), (0,0,L), the tilt being the
+      // image shift γL mod L in [0, L) (docs/model.md §5); the offset observable keeps γL.
       const double l = layout_.box_length;
-      const std::array<double, 9> edges = {l, 0, 0, f.strain * l, l, 0, 0, 0, l};
+      const double tilt = l * (f.strain - std::floor(f.strain));
+      const std::array<double, 9> edges = {l, 0, 0, tilt, l, 0, 0, 0, l};
       edges_.append(f.step, f.strain, edges.data());
       const double offset = f.strain * l;
       offset_.append(f.step, f.strain, &offset);
