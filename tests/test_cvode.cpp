@@ -47,7 +47,7 @@ double run_to(double t_end, double rtol, SmoothProblem& problem, int* max_order 
   x.data()[2] = 0.0;
   integrators::CvodeOptions options;
   options.rtol = rtol;
-  options.atol = 0.0;
+  options.atol = rtol;  // y = cos t and sin t pass through 0, where only atol bounds the error
   integrators::CvodeAdams cvode(problem, x, 0.0, options, context);
   double t = 0.0;
   int order = 0;
@@ -91,7 +91,7 @@ TEST(Cvode, EventIsLocatedAndReported) {
   x.data()[2] = 0.0;
   integrators::CvodeOptions options;
   options.rtol = 1e-10;
-  options.atol = 0.0;
+  options.atol = 1e-12;
   integrators::CvodeAdams cvode(p, x, 0.0, options, context);
   p.restart_on_event = true;
   double t = 0.0;
@@ -105,6 +105,38 @@ TEST(Cvode, EventIsLocatedAndReported) {
   EXPECT_GT(stats.steps, 10);  // accumulated across the re-initialisation
   EXPECT_EQ(p.steps, stats.steps);  // end_step once per CVODE step
   EXPECT_NEAR(x.data()[0], std::exp(std::sin(1.5)), 1e-7);
+}
+
+/// y' = 0: the state keeps its values, so CVODE's error weights are known exactly.
+class ConstantProblem final : public integrators::DynamicsModel {
+ public:
+  std::size_t state_size() const override { return 3; }
+  void velocities(double, const double*, double* dxdt) override { dxdt[0] = dxdt[1] = dxdt[2] = 0.0; }
+  void begin_step(double t, const double* x, double* dxdt) override { velocities(t, x, dxdt); }
+  void end_step(double, double, const double*) override {}
+  int event_count() override { return 0; }
+  void event_functions(double, const double*, double*) override {}
+  bool handle_events(double, const double*, std::span<const int>) override { return false; }
+};
+
+// integrator.rtol and atol are relative and absolute as their names say: CVODE's weight of
+// coordinate i is 1/(rtol |y_i| + atol). (They were added into one weight 1/(rtol + atol)
+// whatever |y_i|, which fails here for the coordinates 100 and 0.)
+TEST(Cvode, ToleranceIsRelativeAndAbsolutePerCoordinate) {
+  ConstantProblem p;
+  integrators::SundialsContext context;
+  integrators::StateVector x(3, context), weights(3, context);
+  const double y[3] = {100.0, -1.0, 0.0};
+  std::copy(y, y + 3, x.data());
+  integrators::CvodeOptions options;
+  options.rtol = 1e-3;
+  options.atol = 1e-6;
+  integrators::CvodeAdams cvode(p, x, 0.0, options, context);
+  cvode.step(p, 0.0, x, 1.0);
+  cvode.error_weights(weights);
+  for (int i = 0; i < 3; ++i)
+    EXPECT_NEAR(weights.data()[i], 1.0 / (options.rtol * std::abs(y[i]) + options.atol),
+                1e-12 / (options.rtol * std::abs(y[i]) + options.atol)) << i;
 }
 
 }  // namespace

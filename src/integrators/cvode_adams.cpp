@@ -31,15 +31,6 @@ struct CvodeCallbacks {
       return -1;
     }
   }
-  // Error weights 1/(rtol·a + atol) with a = 1 (the particle radius): positions are
-  // unwrapped and grow without bound in x under shear, so a tolerance relative to |x|
-  // would loosen as the run goes on. What must be resolved is motion on the particle scale.
-  static int error_weights(N_Vector y, N_Vector ewt, void* data) {
-    auto* self = static_cast<CvodeAdams*>(data);
-    (void)y;
-    N_VConst(1.0 / (self->options_.rtol + self->options_.atol), ewt);
-    return 0;
-  }
 };
 
 CvodeAdams::CvodeAdams(DynamicsModel& model, const StateVector& initial, double initial_strain,
@@ -49,7 +40,9 @@ CvodeAdams::CvodeAdams(DynamicsModel& model, const StateVector& initial, double 
   if (!memory_) throw std::runtime_error("CVodeCreate failed");
   check(CVodeInit(memory_, CvodeCallbacks::rhs, initial_strain, initial.get()), "CVodeInit");
   check(CVodeSetUserData(memory_, this), "CVodeSetUserData");
-  check(CVodeWFtolerances(memory_, CvodeCallbacks::error_weights), "CVodeWFtolerances");
+  // rtol and atol as their names say: weights 1/(rtol |y_i| + atol). Positions are unwrapped,
+  // so |x| grows with strain and the x tolerance loosens with it (configs/README.md).
+  check(CVodeSStolerances(memory_, options.rtol, options.atol), "CVodeSStolerances");
   nonlinear_solver_ = SUNNonlinSol_FixedPoint(initial.get(), 0, context.get());
   if (!nonlinear_solver_) throw std::runtime_error("SUNNonlinSol_FixedPoint failed");
   check(CVodeSetNonlinearSolver(memory_, nonlinear_solver_), "CVodeSetNonlinearSolver");
@@ -80,11 +73,11 @@ void CvodeAdams::set_root_functions() {
 
 void CvodeAdams::harvest_counters() {
   long steps = 0, rhs = 0, etf = 0, ncf = 0, ge = 0;
-  CVodeGetNumSteps(memory_, &steps);
-  CVodeGetNumRhsEvals(memory_, &rhs);
-  CVodeGetNumErrTestFails(memory_, &etf);
-  CVodeGetNumNonlinSolvConvFails(memory_, &ncf);
-  CVodeGetNumGEvals(memory_, &ge);
+  check(CVodeGetNumSteps(memory_, &steps), "CVodeGetNumSteps");
+  check(CVodeGetNumRhsEvals(memory_, &rhs), "CVodeGetNumRhsEvals");
+  check(CVodeGetNumErrTestFails(memory_, &etf), "CVodeGetNumErrTestFails");
+  check(CVodeGetNumNonlinSolvConvFails(memory_, &ncf), "CVodeGetNumNonlinSolvConvFails");
+  check(CVodeGetNumGEvals(memory_, &ge), "CVodeGetNumGEvals");
   since_init_.steps = steps;
   since_init_.rhs_evaluations = rhs;
   since_init_.error_test_failures = etf;
@@ -164,14 +157,18 @@ IntegratorStats CvodeAdams::stats() const {
 
 double CvodeAdams::last_step_size() const {
   realtype h = 0;
-  CVodeGetLastStep(memory_, &h);
+  check(CVodeGetLastStep(memory_, &h), "CVodeGetLastStep");
   return h;
 }
 
 int CvodeAdams::last_order() const {
   int q = 0;
-  CVodeGetLastOrder(memory_, &q);
+  check(CVodeGetLastOrder(memory_, &q), "CVodeGetLastOrder");
   return q;
+}
+
+void CvodeAdams::error_weights(StateVector& weights) const {
+  check(CVodeGetErrWeights(memory_, weights.get()), "CVodeGetErrWeights");
 }
 
 }  // namespace lubdyn::integrators

@@ -20,8 +20,8 @@
 namespace lubdyn::integrators {
 
 struct CvodeOptions {
-  double rtol = 1e-8;   // relative to the particle radius (see error_weights in the .cpp)
-  double atol = 1e-9;
+  double rtol = 1e-8;   // relative: CVODE's error weight per coordinate is 1/(rtol |y_i| + atol)
+  double atol = 1e-9;   // absolute, in particle radii (> 0: a coordinate may be 0)
   int max_order = 12;
   double max_step = 0.0;  // 0: no limit
 };
@@ -55,6 +55,8 @@ class CvodeAdams final : public Integrator {
   CvodeStats cvode_stats() const;
   double last_step_size() const;
   int last_order() const;
+  /// CVODE's current error weights (one per state coordinate) into `weights`.
+  void error_weights(StateVector& weights) const;
 
  private:
   friend struct CvodeCallbacks;
