@@ -16,8 +16,10 @@
 #include <nlohmann/json.hpp>
 
 #include "cli_helpers.hpp"
+#include "lubdyn/analysis/campaign_table.hpp"
 #include "lubdyn/io/campaign.hpp"
 #include "lubdyn/io/config_reader.hpp"
+#include "lubdyn/io/output_files.hpp"
 
 namespace lubdyn {
 namespace {
@@ -121,6 +123,35 @@ class CampaignCli : public ::testing::Test {
 };
 
 // configs/campaigns/smoke.json itself (2 friction values × 2 seeds).
+// A run whose summary.json exists but is not JSON is reported as corrupt (not as a run not
+// yet done, which a re-run would silently redo or skip); the intact run is aggregated.
+TEST(Campaign, CorruptResultFilesAreReportedNotReadAsMissing) {
+  namespace fs = std::filesystem;
+  const auto dir = testing::scratch_directory("campaign-corrupt");
+  const nlohmann::json manifest = {
+      {"campaign", "c.json"},
+      {"axes", {"contact.friction"}},
+      {"runs",
+       {{{"name", "good"}, {"point", "p"}, {"parameters", {{"contact.friction", 0}}}, {"seed", 1}},
+        {{"name", "bad"}, {"point", "p"}, {"parameters", {{"contact.friction", 0}}}, {"seed", 2}}}}};
+  testing::write_text(dir / "manifest.json", manifest.dump());
+  for (const char* run : {"good", "bad"}) fs::create_directories(dir / "runs" / run / "analysis");
+  testing::write_text(dir / "runs" / "good" / "summary.json", R"({"strain_per_second": 2.0})");
+  testing::write_text(dir / "runs" / "good" / "analysis" / "analysis.json", R"({"D_yy": 0.04})");
+  testing::write_text(dir / "runs" / "bad" / "summary.json", R"({"strain_per_second": 2.)");  // truncated
+  testing::write_text(dir / "runs" / "bad" / "analysis" / "analysis.json", R"({"D_yy": 0.05})");
+  const auto table = analysis::aggregate_campaign(dir.string());
+  ASSERT_EQ(table.at("failed").size(), 1u);
+  EXPECT_EQ(table.at("failed")[0].at("run"), "bad");
+  const std::string why = table.at("failed")[0].at("error");
+  EXPECT_NE(why.find("corrupt result"), std::string::npos) << why;
+  EXPECT_NE(why.find("summary.json: not valid JSON"), std::string::npos) << why;
+  EXPECT_EQ(table.at("points")[0].at("finished"), 1);
+  EXPECT_DOUBLE_EQ(table.at("points")[0].at("D_yy").get<double>(), 0.04);
+  EXPECT_THROW(io::read_result_json((dir / "runs" / "bad" / "summary.json").string()), io::CorruptFileError);
+  EXPECT_FALSE(io::read_result_json((dir / "runs" / "none.json").string()));
+}
+
 TEST_F(CampaignCli, RunsAggregatesAndRerunsNothing) {
   const auto dir = testing::scratch_directory("campaign-run");
   const fs::path file = fs::path(LUBDYN_SOURCE_DIR) / "configs" / "campaigns" / "smoke.json";

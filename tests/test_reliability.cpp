@@ -11,6 +11,7 @@
 #include <nlohmann/json.hpp>
 
 #include "cli_helpers.hpp"
+#include "lubdyn/io/h5md_reader.hpp"
 
 namespace lubdyn {
 namespace {
@@ -117,6 +118,41 @@ TEST_F(ReliabilityWithRun, FileWithoutH5mdGroupsOrWithWrongShapes) {
   r = testing::run_lubdyn("analyze --quiet --no-plots " + flat.string() + " --out " + (dir_ / "a3").string(), dir_);
   EXPECT_EQ(r.status, 2);
   EXPECT_NE(r.err.find("must be frames × N × 3"), std::string::npos) << r.err;
+}
+
+// A trajectory whose stored config (/parameters@config_json) is not JSON: analyze names the
+// file instead of reading it as "no config" and using a default roughness.
+TEST_F(ReliabilityWithRun, CorruptStoredConfigIsNamedNotReadAsMissing) {
+  const auto file = dir_ / "corrupt_config.h5";
+  fs::copy_file(dir_ / "good" / "trajectory.h5", file, fs::copy_options::overwrite_existing);
+  {
+    const io::H5mdReader intact(file.string());
+    ASSERT_TRUE(intact.config_roughness());
+    EXPECT_DOUBLE_EQ(*intact.config_roughness(), 0.002);
+  }
+  const hid_t f = H5Fopen(file.c_str(), H5F_ACC_RDWR, H5P_DEFAULT);
+  ASSERT_GE(f, 0);
+  const hid_t group = H5Gopen2(f, "/parameters", H5P_DEFAULT);
+  ASSERT_GE(H5Adelete(group, "config_json"), 0);
+  const std::string text = R"({"contact": {"roughness": 0.0)";  // truncated
+  const hid_t type = H5Tcopy(H5T_C_S1);
+  H5Tset_size(type, text.size());
+  const hid_t space = H5Screate(H5S_SCALAR);
+  const hid_t attr = H5Acreate2(group, "config_json", type, space, H5P_DEFAULT, H5P_DEFAULT);
+  H5Awrite(attr, type, text.data());
+  H5Aclose(attr);
+  H5Sclose(space);
+  H5Tclose(type);
+  H5Gclose(group);
+  H5Fclose(f);
+  const io::H5mdReader corrupt(file.string());
+  try {
+    (void)corrupt.config_roughness();
+    ADD_FAILURE() << "a corrupt stored config was read as missing";
+  } catch (const io::TrajectoryError& e) {
+    EXPECT_NE(std::string(e.what()).find("corrupt_config.h5: /parameters@config_json is not valid JSON"),
+              std::string::npos) << e.what();
+  }
 }
 
 TEST_F(ReliabilityWithRun, CorruptCheckpointIsRefusedAndTrajectoryKept) {

@@ -30,8 +30,6 @@ TEST(SmokeRun, HundredParticlesOneStrainUnit) {
   EXPECT_EQ(summary.at("N").get<int>(), io::particle_count_for(0.3, 11.2));
   EXPECT_GE(summary.at("N").get<int>(), 95);
   EXPECT_EQ(summary.at("steps").get<int>(), 5000);
-  EXPECT_TRUE(summary.contains("gap_floor_uses"));
-  EXPECT_GE(summary.at("gap_floor_uses").get<long>(), 0);
   const double nc = summary.at("contacts_per_particle_mean").get<double>();
   EXPECT_TRUE(std::isfinite(nc));
   EXPECT_GT(nc, 0.0);  // at φ = 0.3 pairs do touch within one strain
@@ -47,13 +45,13 @@ TEST(SmokeRun, HundredParticlesOneStrainUnit) {
   const double wall = breakdown.at("segment_wall_seconds").get<double>();
   EXPECT_DOUBLE_EQ(wall, summary.at("wall_seconds").get<double>());  // a fresh run: one segment
   double parts = 0.0;
+  // Every part does work in a run of 5000 steps with frames (a timer that is not wired in
+  // reads 0 and fails here).
   for (const char* part : {"setup", "neighbour_list", "assembly", "mobility_solve", "contacts", "output"}) {
     const double seconds = breakdown.at(part).get<double>();
-    EXPECT_GE(seconds, 0.0) << part;
+    EXPECT_GT(seconds, 0.0) << part;
     parts += seconds;
   }
-  EXPECT_GT(breakdown.at("mobility_solve").get<double>(), 0.0);
-  EXPECT_GT(breakdown.at("assembly").get<double>(), 0.0);
   EXPECT_GE(breakdown.at("other").get<double>(), -1e-9 * wall);
   EXPECT_NEAR(parts + breakdown.at("other").get<double>(), wall, 1e-9 * wall);
 
@@ -72,6 +70,38 @@ TEST(SmokeRun, HundredParticlesOneStrainUnit) {
   H5Sclose(space);
   H5Dclose(set);
   H5Fclose(file);
+}
+
+// gap_floor_uses counts the pair evaluations at the floor (docs/model.md §3). With the floor
+// raised above the contact range 2ε, every touching pair is evaluated at the floor in every
+// assembly, so the count is at least Σ_steps contacts(step) = N_c · (N/2) · steps (N_c the
+// production mean of contacts per particle, sampled at each step's start, where the step's
+// assembly is) — and with it the gap-floor series of the trajectory must be non-zero. With the
+// default floor (1e-6) gaps that small are rare at φ = 0.3: fewer uses than contacts.
+TEST(SmokeRun, GapFloorUsesAreCounted) {
+  const auto dir = testing::scratch_directory("smoke-gap-floor");
+  nlohmann::json config = {
+      {"particles", {{"volume_fraction", 0.3}, {"box_length", 11.2}, {"seed", 1}}},
+      {"contact", {{"roughness", 0.002}, {"friction", 0.5}}},
+      {"lubrication", {{"gap_floor", 0.01}}},
+      {"run", {{"strain", 0.2}, {"sample_interval", 0.1}}},
+      {"output", {{"dir", (dir / "raised").string()}}}};
+  testing::write_text(dir / "raised.json", config.dump());
+  ASSERT_EQ(testing::run_lubdyn("run --quiet " + (dir / "raised.json").string(), dir).status, 0);
+  config["lubrication"] = nlohmann::json::object();
+  config["output"]["dir"] = (dir / "default").string();
+  testing::write_text(dir / "default.json", config.dump());
+  ASSERT_EQ(testing::run_lubdyn("run --quiet " + (dir / "default.json").string(), dir).status, 0);
+  auto summary_of = [&](const char* run) {
+    std::ifstream in(dir / run / "summary.json");
+    return nlohmann::json::parse(in);
+  };
+  const auto raised = summary_of("raised"), standard = summary_of("default");
+  const double contact_steps = raised.at("contacts_per_particle_mean").get<double>() * raised.at("N").get<double>() /
+                               2.0 * raised.at("steps").get<double>();
+  ASSERT_GT(contact_steps, 100.0);  // pairs do touch
+  EXPECT_GE(raised.at("gap_floor_uses").get<double>(), contact_steps * (1.0 - 1e-9));
+  EXPECT_LT(standard.at("gap_floor_uses").get<double>(), contact_steps);
 }
 
 }  // namespace

@@ -15,15 +15,7 @@ namespace fs = std::filesystem;
 const char* const kAnalysisKeys[] = {"D_yy", "D_zz", "S_max", "N_c", "sigma2_Omega", "sigma2_Uy"};
 const char* const kSummaryKeys[] = {"strain_per_second", "steady_state_strain", "contacts_per_particle_mean"};
 
-std::optional<nlohmann::json> read_json(const fs::path& p) {
-  std::ifstream in(p);
-  if (!in) return std::nullopt;
-  try {
-    return nlohmann::json::parse(in);
-  } catch (const std::exception&) {
-    return std::nullopt;
-  }
-}
+std::optional<nlohmann::json> read_json(const fs::path& p) { return io::read_result_json(p.string()); }
 
 std::string last_line(const fs::path& p) {
   std::ifstream in(p);
@@ -43,7 +35,7 @@ std::string csv_cell(const nlohmann::json& v) {
 
 nlohmann::json aggregate_campaign(const std::string& dir) {
   const auto manifest = read_json(fs::path(dir) / "manifest.json");
-  if (!manifest) throw std::runtime_error(dir + "/manifest.json: missing or unreadable (run `lubdyn campaign expand` first)");
+  if (!manifest) throw std::runtime_error(dir + "/manifest.json: missing (run `lubdyn campaign expand` first)");
   const auto& axes = manifest->at("axes");
 
   struct Point {
@@ -62,8 +54,14 @@ nlohmann::json aggregate_campaign(const std::string& dir) {
     p.parameters = run.at("parameters");
     p.seeds.push_back(run.at("seed").get<std::int64_t>());
     const fs::path run_dir = fs::path(dir) / "runs" / name;
-    const auto summary = read_json(run_dir / "summary.json");
-    const auto analysis = read_json(run_dir / "analysis" / "analysis.json");
+    std::optional<nlohmann::json> summary, analysis;
+    try {
+      summary = read_json(run_dir / "summary.json");
+      analysis = read_json(run_dir / "analysis" / "analysis.json");
+    } catch (const io::CorruptFileError& e) {  // reported as such, not as a run still missing
+      failed.push_back({{"run", name}, {"error", std::string("corrupt result: ") + e.what()}});
+      continue;
+    }
     if (!summary || !analysis) {
       std::string why = last_line(run_dir / "run.log");
       if (why.empty()) why = fs::exists(run_dir / "checkpoint.h5") ? "unfinished (checkpoint present)" : "not run";

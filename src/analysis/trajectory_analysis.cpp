@@ -1,14 +1,12 @@
 #include "lubdyn/analysis/trajectory_analysis.hpp"
 
-#include <cmath>
 #include <algorithm>
+#include <cmath>
 #include <complex>
 #include <map>
 #include <numbers>
 #include <span>
 #include <stdexcept>
-
-#include <nlohmann/json.hpp>
 
 #include "lubdyn/geometry/neighbour_list.hpp"
 #include "lubdyn/geometry/shear_box.hpp"
@@ -30,17 +28,6 @@ Histogram2D make_grid(double x_lo, double x_hi, int nx, double y_lo, double y_hi
 int bin_of(double v, double lo, double hi, int n) {
   if (!(v >= lo) || !(v < hi)) return -1;
   return std::min(n - 1, static_cast<int>((v - lo) / (hi - lo) * n));
-}
-
-/// Roughness ε from a lubdyn config stored in the file (for the |ΔU_t| map's h range).
-std::optional<double> roughness_from(const io::H5mdReader& reader) {
-  const auto text = reader.config_json();
-  if (!text) return std::nullopt;
-  try {
-    return nlohmann::json::parse(*text).at("contact").at("roughness").get<double>();
-  } catch (const std::exception&) {
-    return std::nullopt;
-  }
 }
 
 bool in_layer_window(double lambda, const AnalysisOptions& o) {
@@ -120,7 +107,7 @@ RunAnalysis analyze_trajectory(const io::H5mdReader& reader, const AnalysisOptio
 
   // |ΔU_t| map.
   const bool contacts = reader.has_contacts();
-  const double h_hi = 2.0 * roughness_from(reader).value_or(0.05);
+  const double h_hi = 2.0 * reader.config_roughness().value_or(0.05);
   Histogram2D slip = make_grid(-h_hi, h_hi, o.slip_h_bins, 0.0, 180.0, o.slip_theta_bins);
 
   std::vector<double> x, v, w;

@@ -1,5 +1,7 @@
 #include "lubdyn/io/h5md_reader.hpp"
 
+#include <nlohmann/json.hpp>
+
 #include <cmath>
 
 #include "hdf5_util.hpp"
@@ -140,6 +142,22 @@ std::optional<std::string> H5mdReader::config_json() const {
     return std::nullopt;
   Handle group(hdf5::open_group(file, "/parameters"));
   return hdf5::read_string_attribute(group, "config_json");
+}
+
+std::optional<double> H5mdReader::config_roughness() const {
+  const auto text = config_json();
+  if (!text) return std::nullopt;
+  nlohmann::json config;
+  try {
+    config = nlohmann::json::parse(*text);
+  } catch (const nlohmann::json::exception& e) {
+    throw TrajectoryError(path_ + ": /parameters@config_json is not valid JSON (" + e.what() + ")");
+  }
+  const auto contact = config.find("contact");
+  if (contact == config.end() || !contact->is_object()) return std::nullopt;
+  const auto roughness = contact->find("roughness");
+  if (roughness == contact->end() || !roughness->is_number()) return std::nullopt;
+  return roughness->get<double>();
 }
 
 }  // namespace lubdyn::io

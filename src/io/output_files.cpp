@@ -35,4 +35,16 @@ void write_json_atomically(const std::string& path, const nlohmann::json& value)
   }
 }
 
+std::optional<nlohmann::json> read_result_json(const std::string& path) {
+  std::error_code ec;
+  if (!std::filesystem::exists(path, ec)) return std::nullopt;
+  std::ifstream in(path);
+  if (!in) throw CorruptFileError(path + ": exists but cannot be opened");
+  try {
+    return nlohmann::json::parse(in);
+  } catch (const nlohmann::json::exception& e) {
+    throw CorruptFileError(path + ": not valid JSON (" + e.what() + ")");
+  }
+}
+
 }  // namespace lubdyn::io

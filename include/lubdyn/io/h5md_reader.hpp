@@ -51,6 +51,9 @@ class H5mdReader {
   std::optional<std::vector<double>> observable(const std::string& name) const;
   /// /parameters@config_json (lubdyn files), if present.
   std::optional<std::string> config_json() const;
+  /// contact.roughness of that config: nullopt without a config or without the key (a file
+  /// not written by lubdyn); TrajectoryError when the config is there but is not JSON.
+  std::optional<double> config_roughness() const;
 
  private:
   void read_frame(const char* dataset, std::int64_t k, std::vector<double>& out) const;

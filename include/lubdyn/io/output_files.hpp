@@ -1,5 +1,6 @@
 #pragma once
-// Output directory policy and atomic small-file writes.
+// Output directory policy, atomic small-file writes, and reading them back.
+#include <optional>
 #include <stdexcept>
 #include <string>
 
@@ -19,5 +20,16 @@ void prepare_output_directory(const std::string& dir, bool force);
 /// Write JSON to `path` through a temporary file and rename(), so a reader never sees a
 /// half-written file and an earlier version survives a failed write.
 void write_json_atomically(const std::string& path, const nlohmann::json& value);
+
+/// A result file that exists but cannot be read as JSON (truncated, edited by hand, ...).
+class CorruptFileError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+/// Read a result file (summary.json, analysis.json, manifest.json): nullopt when it does not
+/// exist; CorruptFileError, naming the file and the parse error, when it exists but does not
+/// parse — a corrupt result is never read as a missing one.
+std::optional<nlohmann::json> read_result_json(const std::string& path);
 
 }  // namespace lubdyn::io
