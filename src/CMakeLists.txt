@@ -24,6 +24,7 @@ add_library(lubdyn_core
   io/config_reader.cpp
   io/run_config.cpp
   io/config_defaults.cpp
+  io/run_checkpoint_meta.cpp
   io/output_files.cpp
   io/h5md_writer.cpp
   io/checkpoint.cpp
@@ -38,6 +39,8 @@ add_library(lubdyn_core
   simulation/steady_state.cpp
   simulation/integrator_factory.cpp
   simulation/run_driver.cpp
+  simulation/run_summary.cpp
+  simulation/fault_injection.cpp
   simulation/pair_driver.cpp
 )
 target_include_directories(lubdyn_core PUBLIC

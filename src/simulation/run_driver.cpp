@@ -4,18 +4,20 @@
 #include <chrono>
 #include <cmath>
 #include <csignal>
-#include <cstdlib>
 #include <filesystem>
 #include <optional>
 
 #include "lubdyn/io/checkpoint.hpp"
 #include "lubdyn/io/output_files.hpp"
+#include "lubdyn/io/run_checkpoint_meta.hpp"
 #include "lubdyn/io/trajectory_writer.hpp"
 #include "lubdyn/model/scoped_seconds.hpp"
 #include "lubdyn/model/suspension_model.hpp"
+#include "lubdyn/simulation/fault_injection.hpp"
 #include "lubdyn/simulation/initial_state.hpp"
 #include "lubdyn/simulation/integrator_factory.hpp"
 #include "lubdyn/simulation/progress.hpp"
+#include "lubdyn/simulation/run_summary.hpp"
 #include "lubdyn/simulation/steady_state.hpp"
 #include "lubdyn/version.hpp"
 
@@ -52,20 +54,7 @@ nlohmann::json comparable(nlohmann::json config) {
   return config;
 }
 
-/// Progress of the driver itself, saved in checkpoints.
-struct Progress {
-  double strain = 0.0;
-  std::int64_t steps = 0;
-  std::int64_t next_frame = 0;
-  std::int64_t frames = 0;
-  bool production = false;
-  double production_start = 0.0;
-  double contacts_integral = 0.0;  // ∫ N_c dγ over production
-  double min_gap_production = std::numeric_limits<double>::infinity();
-  double next_checkpoint = 0.0;
-  double wall_before = 0.0;  // wall seconds of earlier segments
-  int segments = 1;
-};
+using Progress = io::RunProgress;
 
 class RunDriver {
  public:
@@ -153,32 +142,21 @@ class RunDriver {
 
   void prepare_from_checkpoint() {
     const io::Checkpoint c = io::read_checkpoint(path("checkpoint.h5"));
-    const auto& m = c.meta;
-    if (comparable(m.at("config")) != comparable(config_.resolved))
+    const io::RunCheckpointMeta m = io::read_checkpoint_meta(c.meta, path("checkpoint.h5"));
+    if (comparable(m.config) != comparable(config_.resolved))
       throw io::CheckpointError(path("checkpoint.h5") + ": written with a different config (only run.strain "
                                                         "and output.* may change on --resume)");
-    build(m.at("N").get<int>(), c.positions, m.at("strain").get<double>());
+    build(m.start.particles, c.positions, m.progress.strain);
     model_->restore(c.model);
     integrator_ = make_integrator(config_.integrator, *model_, *state_, progress_.strain, context_);
     integrator_->restore(c.integrator);
-    volume_fraction_ = m.at("volume_fraction").get<double>();
-    placement_radius_ = m.at("placement_radius").get<double>();
-    overlap_sweeps_ = m.at("overlap_removal_sweeps").get<int>();
-    initial_min_gap_ = m.at("initial_min_gap").get<double>();
-    start_strain_ = m.at("start_strain").get<double>();
-    const auto& p = m.at("progress");
-    progress_.steps = p.at("steps").get<std::int64_t>();
-    progress_.next_frame = p.at("next_frame").get<std::int64_t>();
-    progress_.frames = p.at("frames").get<std::int64_t>();
-    progress_.production = p.at("production").get<bool>();
-    progress_.production_start = p.at("production_start").get<double>();
-    progress_.contacts_integral = p.at("contacts_integral").get<double>();
-    progress_.min_gap_production = p.at("min_gap_production").is_null() ? std::numeric_limits<double>::infinity()
-                                                                        : p.at("min_gap_production").get<double>();
-    progress_.next_checkpoint = p.at("next_checkpoint").get<double>();
-    progress_.wall_before = p.at("wall_seconds").get<double>();
-    progress_.segments = p.at("segments").get<int>() + 1;
-    detector_ = SteadyStateDetector::from_json(m.at("steady_state"));
+    volume_fraction_ = m.start.volume_fraction;
+    placement_radius_ = m.start.placement_radius;
+    overlap_sweeps_ = m.start.overlap_removal_sweeps;
+    initial_min_gap_ = m.start.initial_min_gap;
+    start_strain_ = m.start.start_strain;
+    progress_ = m.progress;
+    detector_ = SteadyStateDetector::from_json(m.steady_state);
     writer_ = io::reopen_h5md_writer(path("trajectory.h5"), layout_, progress_.frames);
     std::error_code ec;
     fs::remove(path("summary.json"), ec);  // the run is unfinished again until it ends
@@ -216,7 +194,7 @@ class RunDriver {
       if (progress_.production && progress_.strain >= end_strain() - tolerance()) break;
       const double before = progress_.strain;
       const double nc_before = contacts_per_particle();
-      inject_fault();
+      inject_fault(progress_.steps, state_->data());
       guarded(wall_start, [&] { progress_.strain = integrator_->step(*model_, before, *state_, next_target()); });
       ++progress_.steps;
 
@@ -305,24 +283,6 @@ class RunDriver {
     throw NumericalStop(what + note);
   }
 
-  /// Test hook: LUBDYN_FAULT_INJECTION="nan@STEP" puts a NaN into the state before step STEP,
-  /// "overlap@STEP" moves particle 1 half into particle 0 (ARCHITECTURE.md, reliability tests),
-  /// "kill@STEP" dies by SIGKILL there: a kill mid-segment at a known step, which a signal
-  /// sent from outside cannot promise on a run of a fraction of a second (restart tests).
-  void inject_fault() {
-    static const char* spec = std::getenv("LUBDYN_FAULT_INJECTION");
-    if (!spec) return;
-    const std::string text(spec);
-    const auto at = text.find('@');
-    if (at == std::string::npos || std::stoll(text.substr(at + 1)) != progress_.steps) return;
-    const std::string what = text.substr(0, at);
-    double* x = state_->data();
-    if (what == "kill") std::raise(SIGKILL);
-    if (what == "nan") x[4] = std::nan("");
-    if (what == "overlap")
-      for (int a = 0; a < 3; ++a) x[3 + a] = x[a] + (a == 0 ? 1.0 : 0.0);
-  }
-
   double total_strain_estimate() const {
     if (config_.run.auto_warmup)
       return progress_.production ? progress_.production_start - start_strain_ + config_.run.strain : 0.0;
@@ -384,34 +344,10 @@ class RunDriver {
     progress_.frames = writer_->frames();
   }
 
-  nlohmann::json progress_json(double wall) const {
-    return {{"steps", progress_.steps},
-            {"next_frame", progress_.next_frame},
-            {"frames", progress_.frames},
-            {"production", progress_.production},
-            {"production_start", progress_.production_start},
-            {"contacts_integral", progress_.contacts_integral},
-            {"min_gap_production", std::isfinite(progress_.min_gap_production) ? nlohmann::json(progress_.min_gap_production)
-                                                                                : nlohmann::json(nullptr)},
-            {"next_checkpoint", progress_.next_checkpoint},
-            {"wall_seconds", progress_.wall_before + wall},
-            {"segments", progress_.segments}};
-  }
-
   void write_checkpoint(double wall, const char* name = "checkpoint.h5") {
     timed_output([&] { writer_->flush(); });
     io::Checkpoint c;
-    c.meta = {{"lubdyn_version", kVersion},
-              {"config", config_.resolved},
-              {"N", particles_},
-              {"strain", progress_.strain},
-              {"start_strain", start_strain_},
-              {"volume_fraction", volume_fraction_},
-              {"placement_radius", placement_radius_},
-              {"overlap_removal_sweeps", overlap_sweeps_},
-              {"initial_min_gap", initial_min_gap_},
-              {"progress", progress_json(wall)},
-              {"steady_state", detector_->to_json()}};
+    c.meta = io::checkpoint_meta_json({config_.resolved, run_start(), progress_, detector_->to_json()}, wall, kVersion);
     c.positions.assign(state_->data(), state_->data() + state_->size());
     c.model = model_->snapshot();
     c.integrator = integrator_->snapshot();
@@ -426,73 +362,18 @@ class RunDriver {
     work();
   }
 
-  /// Where this process's wall seconds went (not earlier segments of a resumed run): setup
-  /// (placement or the checkpoint read, and what the model did meanwhile), the model's parts
-  /// after it (ModelTimes), the trajectory and checkpoint writes, and the rest (the
-  /// integrator's own updates, CVODE's event functions, the frames' contact lists, this loop).
+  io::RunStart run_start() const {
+    return {particles_, start_strain_, volume_fraction_, placement_radius_, overlap_sweeps_, initial_min_gap_};
+  }
+
   nlohmann::json time_breakdown(double wall) const {
-    const model::ModelTimes& t = model_->times();
-    const model::ModelTimes& s = model_times_at_setup_;
-    const nlohmann::json parts = {{"setup", setup_seconds_},
-                                  {"neighbour_list", t.neighbour_list - s.neighbour_list},
-                                  {"assembly", t.assembly - s.assembly},
-                                  {"mobility_solve", t.mobility_solve - s.mobility_solve},
-                                  {"contacts", t.contacts - s.contacts},
-                                  {"output", output_seconds_}};
-    double named = 0.0;
-    for (const auto& [key, seconds] : parts.items()) named += seconds.get<double>();
-    nlohmann::json breakdown = parts;
-    breakdown["other"] = wall - named;
-    breakdown["segment_wall_seconds"] = wall;
-    return breakdown;
+    return segment_time_breakdown(model_->times(), model_times_at_setup_, setup_seconds_, output_seconds_, wall);
   }
 
   nlohmann::json finish(double wall, const nlohmann::json& breakdown) {
-    const auto& counters = model_->counters();
-    const double total_wall = progress_.wall_before + wall;
-    const double simulated = progress_.strain - start_strain_;
-    const auto steady = detector_->steady_at();
-    nlohmann::json summary = {
-        {"lubdyn_version", kVersion},
-        {"N", particles_},
-        {"volume_fraction", volume_fraction_},
-        {"box_length", config_.particles.box_length},
-        {"strain", config_.run.strain},
-        {"warmup_strain", progress_.production_start - start_strain_},
-        {"warmup", config_.run.auto_warmup ? "auto" : "fixed"},
-        {"steady_state_strain", steady ? nlohmann::json(*steady - start_strain_) : nlohmann::json(nullptr)},
-        {"warmup_window_means_Nc", detector_->window_means()},
-        {"final_strain", progress_.strain},
-        {"steps", progress_.steps},
-        {"integrator", integrator_->name()},
-        {"integrator_statistics", integrator_statistics(*integrator_)},
-        {"integrator_config", config_.resolved.at("integrator")},
-        {"solver", mobility::to_string(config_.model.solver.kind)},
-        {"solver_choice", config_.solver_choice},
-        {"threads", options_.threads},
-        {"frames", writer_->frames()},
-        {"contacts_per_particle_mean", config_.run.strain > 0 ? progress_.contacts_integral / config_.run.strain : 0.0},
-        {"mobility_solves", counters.mobility_solves},
-        {"cg_iterations", counters.cg_iterations},
-        {"preconditioner_factorizations", counters.preconditioner_factorizations},
-        {"gap_floor_uses", counters.gap_floor_uses},
-        {"contact_onsets", counters.contact_onsets},
-        {"contact_losses", counters.contact_losses},
-        {"cutoff_crossings_located", counters.cutoff_crossings},
-        {"spring_loss_restarts", counters.spring_loss_restarts},
-        {"solver_fallbacks", counters.solver_fallbacks},
-        {"neighbour_list_builds", model_->neighbour_list().builds()},
-        {"placement_radius", placement_radius_},
-        {"overlap_removal_sweeps", overlap_sweeps_},
-        {"initial_min_gap", initial_min_gap_},
-        {"min_gap_production", std::isfinite(progress_.min_gap_production) ? nlohmann::json(progress_.min_gap_production)
-                                                                            : nlohmann::json(nullptr)},
-        {"segments", progress_.segments},
-        {"wall_seconds", total_wall},
-        {"strain_per_second", simulated / total_wall},
-        {"seconds_per_strain", total_wall / simulated},
-        {"time_breakdown", breakdown},
-    };
+    const nlohmann::json summary = run_summary({config_, run_start(), progress_, *detector_, *integrator_, *model_,
+                                                writer_->frames(), options_.threads, progress_.wall_before + wall,
+                                                breakdown});
     io::write_json_atomically(path("summary.json"), summary);
     return summary;
   }

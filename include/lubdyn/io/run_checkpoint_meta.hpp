@@ -1,0 +1,49 @@
+#pragma once
+// What `lubdyn run` keeps of its own progress in a checkpoint (besides positions, model and
+// integrator state): the start of the run and how far it got, as checkpoint.h5's meta JSON.
+#include <cstdint>
+#include <limits>
+
+#include <nlohmann/json.hpp>
+
+namespace lubdyn::io {
+
+/// How the run started (fixed after the first segment).
+struct RunStart {
+  int particles = 0;
+  double start_strain = 0.0;
+  double volume_fraction = 0.0;
+  double placement_radius = 1.0;
+  int overlap_removal_sweeps = 0;
+  double initial_min_gap = 0.0;
+};
+
+/// How far the run got.
+struct RunProgress {
+  double strain = 0.0;
+  std::int64_t steps = 0;
+  std::int64_t next_frame = 0;
+  std::int64_t frames = 0;
+  bool production = false;
+  double production_start = 0.0;
+  double contacts_integral = 0.0;  // ∫ N_c dγ over production
+  double min_gap_production = std::numeric_limits<double>::infinity();
+  double next_checkpoint = 0.0;
+  double wall_before = 0.0;  // wall seconds of earlier segments
+  int segments = 1;          // this segment's number
+};
+
+struct RunCheckpointMeta {
+  nlohmann::json config;        // the resolved config the run was started with
+  RunStart start;
+  RunProgress progress;
+  nlohmann::json steady_state;  // SteadyStateDetector's own record
+};
+
+/// The meta JSON of a checkpoint taken `segment_wall` seconds into the current segment.
+nlohmann::json checkpoint_meta_json(const RunCheckpointMeta& meta, double segment_wall, const char* version);
+/// Read it back; the progress is that of the next segment (segments + 1, wall seconds so
+/// far in wall_before). Throws CheckpointError naming a missing or mistyped key.
+RunCheckpointMeta read_checkpoint_meta(const nlohmann::json& meta, const std::string& path);
+
+}  // namespace lubdyn::io
