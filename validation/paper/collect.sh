@@ -1,0 +1,22 @@
+#!/usr/bin/env bash
+# Copy a campaign's small results into the repository: for every finished and analysed run,
+# runs/NAME/summary.json and runs/NAME/analysis.json; then campaign.csv and campaign.json as
+# `lubdyn campaign aggregate` wrote them. Trajectories and checkpoints stay where they are.
+# Usage: bash validation/paper/collect.sh CAMPAIGN_DIR DEST    (e.g. DEST = validation/paper/fig3b)
+set -euo pipefail
+src="${1:?campaign directory}"
+dest="${2:?destination}"
+mkdir -p "$dest/runs"
+copied=0
+for run in "$src"/runs/*/; do
+  name="$(basename "$run")"
+  [ -f "$run/summary.json" ] && [ -f "$run/analysis/analysis.json" ] || continue
+  mkdir -p "$dest/runs/$name"
+  cp "$run/summary.json" "$dest/runs/$name/summary.json"
+  cp "$run/analysis/analysis.json" "$dest/runs/$name/analysis.json"
+  copied=$((copied + 1))
+done
+for f in campaign.csv campaign.json; do
+  if [ -f "$src/$f" ]; then cp "$src/$f" "$dest/$f"; fi
+done
+echo "collect: $copied finished runs from $src into $dest"
