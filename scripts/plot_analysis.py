@@ -2,7 +2,9 @@
 """Draw the plots of `lubdyn analyze` from the tables it wrote in DIR (the paper's figures
 in parentheses): msd.png (Fig. 3a), pair_correlation.png (Fig. 5), structure_factor.png
 (Figs. 6a, 7), velocity_autocorrelation.png (Fig. 8), omega_histogram.png (Fig. 11a),
-slip_map.png (Fig. 12). Tables that are absent (e.g. no velocities) give no plot."""
+slip_map.png (Fig. 12), snapshot.png (a slab |z - L/2| < 1 of the last frame in the x-y plane,
+Fig. 4), layer_order.png (each frame's largest S(q_y) over 1.6 <= lambda <= 2.4 against
+strain: when layers form and break). Tables that are absent (e.g. no velocities) give no plot."""
 import argparse
 import csv
 import json
@@ -73,11 +75,12 @@ def main():
     if s is not None:
         fig, ax = plt.subplots(figsize=(5, 4))
         ax.plot(s["wavelength"], s["S"], "o-")
-        ax.axvline(2.0, color="0.5", lw=0.8)
+        ax.axvspan(1.6, 2.4, color="0.9", zorder=0)
         ax.set_xscale("log")
         ax.set_xlabel("λ = 2π/q_y")
         ax.set_ylabel("S(q_y)")
-        ax.set_title(f"S_max (λ ≈ 2) = {summary['S_max']:.3g}" if summary.get("S_max") is not None else "")
+        if summary.get("S_max") is not None:
+            ax.set_title(f"S_max = {summary['S_max']:.3g} at λ = {summary['S_max_wavelength']:.3g}")
         save(fig, d, "structure_factor.png", written)
 
     c = table(d, "velocity_autocorrelation.csv")
@@ -115,6 +118,32 @@ def main():
         ax.set_xlabel("in-plane angle of r_αβ (degrees)")
         ax.set_ylabel("gap h")
         save(fig, d, "slip_map.png", written)
+
+    snap = table(d, "snapshot.csv")
+    if snap is not None and summary.get("box_length"):
+        box = summary["box_length"]
+        slab = np.abs(snap["z"] - box / 2) < 1.0
+        fig, ax = plt.subplots(figsize=(5, 5))
+        for x, y in zip(snap["x"][slab], snap["y"][slab]):
+            ax.add_patch(plt.Circle((x, y), 1.0, fill=False, lw=0.8))
+        ax.set_xlim(0, box)
+        ax.set_ylim(0, box)
+        ax.set_aspect("equal")
+        ax.set_xlabel("x (flow)")
+        ax.set_ylabel("y (gradient)")
+        ax.set_title("last frame, |z − L/2| < 1")
+        save(fig, d, "snapshot.png", written)
+
+    lo = table(d, "layer_order.csv")
+    if lo is not None:
+        fig, ax = plt.subplots(figsize=(5, 4))
+        for run in np.unique(lo["run"]):
+            m = lo["run"] == run
+            ax.plot(lo["strain"][m], lo["S_peak"][m], lw=0.8)
+        ax.set_yscale("log")
+        ax.set_xlabel("strain since the first analysed frame")
+        ax.set_ylabel("max S(q_y), 1.6 ≤ λ ≤ 2.4, per frame")
+        save(fig, d, "layer_order.png", written)
 
     print("wrote " + ", ".join(os.path.join(d, w) for w in written))
 

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <fstream>
 #include <random>
 
@@ -156,6 +157,33 @@ TEST(Analysis, StructureFactorPeakOfElevenLayersIsFoundOffHalfTheBox) {
   const auto j = analysis::combine_runs({r});
   EXPECT_NEAR(j.at("S_max_wavelength").get<double>(), 20.0 / 11.0, 1e-12);
   EXPECT_EQ(j.at("runs")[0].at("structure_factor").at("S").size(), lambda.size());
+}
+
+// snapshot.csv folds the last frame into the primary cell with the Lees–Edwards shift: a
+// particle one image up in y at strain γ sits γL further in x, so (3 + γL, L + 1, −1) is the
+// point (3, 1, L − 1) of the box. (Time is strain: 8 frames 0.1 apart end at γ = 0.7.)
+TEST(Analysis, SnapshotFoldsTheLastFrameIntoTheShearedBox) {
+  SyntheticTrajectory t;
+  t.particles = 2;
+  t.dt = 0.1;
+  for (int f = 0; f < 8; ++f) t.positions.insert(t.positions.end(), {3.0 + 0.1 * f * 20.0, 21.0, -1.0, 5.0, 5.0, 5.0});
+  const auto dir = testing::scratch_directory("analysis-snapshot");
+  testing::write_synthetic_h5md((dir / "t.h5").string(), t);
+  io::H5mdReader reader((dir / "t.h5").string());
+  const auto r = analysis::analyze_trajectory(reader, {});
+  analysis::write_report(dir.string(), {r}, analysis::combine_runs({r}));
+  std::ifstream in(dir / "snapshot.csv");
+  std::string header, first, second;
+  std::getline(in, header);
+  std::getline(in, first);
+  std::getline(in, second);
+  EXPECT_EQ(header, "x,y,z");
+  double x, y, z;
+  ASSERT_EQ(std::sscanf(first.c_str(), "%lf,%lf,%lf", &x, &y, &z), 3) << first;
+  EXPECT_NEAR(x, 3.0, 1e-9);
+  EXPECT_NEAR(y, 1.0, 1e-9);
+  EXPECT_NEAR(z, 19.0, 1e-9);
+  EXPECT_EQ(second.substr(0, 2), "5,") << second;
 }
 
 // ḡ(r, θ) of an ideal gas is 1 in every bin: each bin holds a Poisson count, checked

@@ -121,6 +121,7 @@ nlohmann::json combine_runs(const std::vector<RunAnalysis>& runs) {
                        {"sigma2_Omega", value_or_null(r.sigma2_omega)}});
   }
   return {{"n_runs", runs.size()},
+          {"box_length", value_or_null(runs.front().box_length)},
           {"D_yy", yy.mean},
           {"D_yy_stderr", value_or_null(yy.stderr_)},
           {"D_zz", zz.mean},
@@ -181,6 +182,19 @@ std::vector<std::string> write_report(const std::string& dir, const std::vector<
       for (std::size_t k = 0; k < runs[r].frame_layer_order.size(); ++k)
         csv.row(r, static_cast<double>(k) * runs[r].frame_spacing, runs[r].frame_layer_order[k],
                 runs[r].frame_layer_wavelength[k]);
+    csv.close();
+  }
+  if (const auto& first = runs.front(); first.box_length && !first.last_positions.empty()) {
+    // The first input's last frame folded into the primary cell (Lees–Edwards: an image k
+    // boxes up in y is shifted by k γ L in x), for the layer snapshots of the paper's Fig. 4.
+    const double l = *first.box_length;
+    Csv csv(file("snapshot.csv"), "x,y,z");
+    for (std::size_t i = 0; i + 2 < first.last_positions.size(); i += 3) {
+      const double images = std::floor(first.last_positions[i + 1] / l);
+      const auto fold = [l](double v) { return v - l * std::floor(v / l); };
+      csv.row(fold(first.last_positions[i] - images * first.last_strain * l),
+              fold(first.last_positions[i + 1]), fold(first.last_positions[i + 2]));
+    }
     csv.close();
   }
   if (runs.front().pair_correlation) {

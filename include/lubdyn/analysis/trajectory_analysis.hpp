@@ -58,6 +58,8 @@ struct RunAnalysis {
   LayerOrderSeries layer_order;                           // per-frame layer order, in blocks
   std::vector<double> frame_layer_order;                  // per frame: largest S_k in the window
   std::vector<double> frame_layer_wavelength;             // per frame: the λ of that S_k
+  std::vector<double> last_positions;                     // the last frame, unwrapped (snapshot)
+  double last_strain = 0.0;
   std::optional<Histogram2D> pair_correlation;            // ḡ(r, θ)
   std::optional<double> contacts_per_particle;
   std::optional<double> sigma2_uy, sigma2_omega;
