@@ -1,12 +1,9 @@
 // What two threads of one process can gain on this machine, apart from lubdyn's own work: the
 // cost of an OpenMP barrier (and of the TeamBarrier that lubdyn's CG uses instead), the round
 // trip of one cache line between two threads, and whether two threads each doing private work
-// slow each other down. lubdyn's near-contact CG with additive subdomains meets 5 barriers per
-// iteration and moves the vectors near its threads' slab faces between the cores
-// (validation/bench/results/performance_history.md, "Two threads: what the machine allows",
-// "A numbered by slabs", "Contacts by
-// pair and a barrier of our own"), so these are the overheads to set against what a second
-// thread saves at a given N on a given machine.
+// slow each other down. The near-contact CG meets 5 barriers per iteration and moves vectors
+// between the cores, so these are the overheads a second thread must beat
+// (docs/performance.md, "Scaling with threads").
 //   build/bench/lubdyn_thread_probe
 #include <benchmark/benchmark.h>
 #include <omp.h>
@@ -44,9 +41,8 @@ BENCHMARK(BM_TeamBarrierTimes1000)->Unit(benchmark::kMicrosecond)->UseRealTime()
 
 // kRounds round trips of one cache line: each thread waits for the other's write to a shared
 // counter, then writes it back (acquire/release), so every round moves the line there and back.
-// On the 2-core VMs measured: 0.11-0.12 us per round trip while the host ran the two vCPUs on
-// cores sharing a cache, 0.40-0.50 us while it placed them apart, and the two-thread CG then
-// took ~1.25x its time at N = 859 (docs/performance.md, "Scaling with threads").
+// On a VM the round trip depends on whether the two vCPUs share a cache, which the
+// two-thread CG's speed follows (docs/performance.md, "Scaling with threads").
 void BM_CacheLineRoundTripTimes1000(benchmark::State& state) {
   int team = 0;
 #pragma omp parallel num_threads(2)

@@ -1,6 +1,6 @@
 // Preconditioned conjugate gradients, warm started from the previous solution:
-// - Eigen's CG with a 6×6 block-Jacobi preconditioner (docs/building.md: ~40 ms at N = 859,
-//   thousands of iterations once gaps reach 1e-6);
+// - Eigen's CG with a 6×6 block-Jacobi preconditioner (thousands of iterations once gaps
+//   reach 1e-6);
 // - our PCG loop with the near-contact Cholesky preconditioner (near_contact_preconditioner.hpp),
 //   which takes the 1/h stiffness of the nearly touching pairs out of the iteration. The whole
 //   loop runs in one parallel region (products, preconditioner, vector updates and dot

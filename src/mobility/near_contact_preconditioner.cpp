@@ -21,8 +21,8 @@ Mat6 pair_block(const ResistanceMatrix& a, std::size_t k, bool transposed) {
 
 /// Whether work over `subdomains` subdomains is shared over the OpenMP threads. Not with one
 /// subdomain or one thread: a parallel region around a single CHOLMOD factor only adds cost
-/// (CHOLMOD's own OpenMP loops nested inside one: 9.4 against 5.0 ms per step at N = 859; a
-/// team waiting on one serial solve: 6% slower, validation/bench/results/performance_history.md).
+/// (CHOLMOD's own OpenMP loops nested inside one made a step 1.9× slower; a team waiting on
+/// one serial solve, 6% slower).
 bool shared_over_threads(std::size_t subdomains) { return subdomains > 1 && available_threads() > 1; }
 
 /// Run ok = body(s) for each subdomain s in `schedule` order, over the OpenMP threads (dynamic
@@ -167,14 +167,11 @@ void NearContactPreconditioner::build_subdomain_copies(const ResistanceMatrix& a
     }
     colour_subdomains();
   }
-  // Subdomain factors are simplicial. CHOLMOD makes a factor supernodal when it has enough
-  // fill (here from ~150 particles), and a supernodal solve calls BLAS, whose calls Debian's
-  // OpenBLAS (pthreads build) serialises on a mutex when two threads make them: at N = 4000,
-  // subdomains of 400 took 19.5 s on two threads against 7.5 simplicial, and simplicial was
-  // also 0.82× the time on one thread (validation/bench/results/performance_history.md,
-  // "Threads"). One factor for the whole
-  // box stays supernodal (half the time of simplicial at N = 4000, and no concurrent calls).
-  // The choice does not depend on the thread count, so neither does the answer.
+  // Subdomain factors are simplicial: CHOLMOD makes a factor with enough fill (here from ~150
+  // particles) supernodal, whose solve calls BLAS, and Debian's OpenBLAS (pthreads build)
+  // serialises concurrent calls on a mutex (2.6× the time on two threads at N = 4000; simplicial
+  // is faster on one thread too). One factor for the whole box stays supernodal (half the time
+  // of simplicial, and no concurrent calls). Neither choice depends on the thread count.
   if (subdomains_.size() > 1)
     for (auto& sub : subdomains_) {
       sub->common.supernodal = CHOLMOD_SIMPLICIAL;
@@ -400,10 +397,8 @@ bool NearContactPreconditioner::shares_over_threads() const {
   if (!shared_over_threads(subdomains_.size())) return false;
   if (schwarz_ == SchwarzSweep::additive || identity_copies_) return true;
   // The sweep is shared only when its colours hold two subdomains or more on average: with
-  // fewer (N = 859 and subdomains of 100: nine subdomains, nearly all touching each other)
-  // it is nearly serial, and a team only waits at its barriers (0.79× the one-thread speed
-  // on two threads, against 1.23× at N = 4000 with 41 subdomains in 14 colours;
-  // validation/bench/results/performance_history.md).
+  // fewer (e.g. nine subdomains at N = 859, nearly all touching) it is nearly serial and a
+  // team only waits at its barriers, slower than one thread.
   const std::size_t colours = colour_start_.size() - 1;
   return subdomains_.size() >= 2 * colours;
 }
@@ -439,11 +434,8 @@ bool NearContactPreconditioner::solve_subdomains_in_team(const Eigen::VectorXd& 
   // it reads and whose copies it sums in the loop after, mostly in its own cache. Then, done
   // with its own, what is left of its neighbours' runs (team_work_ranges.hpp), from the ends
   // nearest its slab. All closed by a TeamBarrier instead of an `omp for`'s (team_barrier.hpp).
-  // Against the static runs alone, on two threads: 0.98× the time at N = 859, 0.97× at 2000,
-  // 0.99× at 4000 (validation/bench/results/performance_history.md, "Taking the other
-  // thread's subdomains"); the static runs
-  // took 0.92× the time of the dynamic schedule, largest first, at N = 4000. Who solves a
-  // subdomain does not change the bits.
+  // On two threads this took 0.97–0.99× the time of the static runs alone, which themselves
+  // beat a dynamic schedule. Who solves a subdomain does not change the bits.
   const int count = static_cast<int>(by_position_.size());
   const int team = omp_get_num_threads(), thread = omp_get_thread_num();
   const int per_thread = (count + team - 1) / team;

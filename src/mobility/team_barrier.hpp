@@ -1,11 +1,9 @@
 #pragma once
-// A barrier for the threads of one OpenMP team that spins on one cache line. libgomp's barrier
-// costs ~1.4 µs on two threads of the machines measured, this one ~0.25–0.5 µs
-// (build/bench/lubdyn_thread_probe, BM_OmpBarrierTimes1000 against BM_TeamBarrierTimes1000),
-// and the near-contact CG meets five per iteration, of ~0.1 ms at N = 859 (docs/performance.md,
-// "Scaling with threads"). The CG's shared loops (team_sum.hpp, the
-// additive subdomain solves) therefore split their ranges by hand and end at one of these
-// instead of an `omp for`'s barrier. Private to src/mobility.
+// A barrier for the threads of one OpenMP team that spins on one cache line: ~0.25–0.5 µs on
+// two threads against libgomp's ~1.4 µs (build/bench/lubdyn_thread_probe), and the near-contact
+// CG meets five per iteration of ~0.1 ms (docs/performance.md, "Scaling with threads"). The
+// CG's shared loops (team_sum.hpp, the additive subdomain solves) therefore split their ranges
+// by hand and end at one of these instead of an `omp for`'s barrier. Private to src/mobility.
 #include <omp.h>
 
 #include <algorithm>
@@ -54,8 +52,7 @@ class TeamBarrier {
  private:
   // The process's CPUs (omp_get_num_procs: from its affinity mask, before OMP_PROC_BIND
   // narrows each thread's own), asked once: libgomp asks the kernel on every call
-  // (pthread_getaffinity_np, a system call), which made each wait ~0.57 µs slower on the
-  // critical path (BM_TeamBarrierTimes1000: 0.83 against 0.26 µs per barrier).
+  // (pthread_getaffinity_np, a system call), which made each wait ~3× slower.
   static unsigned usable_cpus() {
     static const unsigned cpus = static_cast<unsigned>(std::max(1, omp_get_num_procs()));
     return cpus;

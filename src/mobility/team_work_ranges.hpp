@@ -1,11 +1,9 @@
 #pragma once
 // Shares out one loop's items over the threads of an OpenMP team by the static schedule's runs,
 // then lets a thread that has finished its own run take what is left of the others'. For the
-// additive subdomain solves (near_contact_preconditioner.cpp): nine subdomains at N = 859 split
-// 5 : 4, and this machine's two CPUs run them at speeds that differ by up to 1.8× and swap
-// within minutes (validation/bench/results/performance_history.md, "Taking the other
-// thread's subdomains"), so that a split
-// fixed in advance, by count or by measured speed, leaves one thread waiting at the barrier.
+// additive subdomain solves (near_contact_preconditioner.cpp): few subdomains split unevenly
+// (nine at N = 859: 5 : 4), and a VM's two CPUs can differ in speed by up to 1.8× and swap
+// within minutes, so a split fixed in advance leaves one thread waiting at the barrier.
 // Each run is one 64-bit word (first << 32 | last) on a cache line of its own: its owner takes
 // items from the front, a thief from the end nearest its own run, both by compare-and-swap, so
 // every item is taken exactly once; the owner's swaps stay in its own cache until a thief comes.

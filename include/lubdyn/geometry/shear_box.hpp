@@ -17,10 +17,8 @@
 namespace lubdyn::geometry {
 
 /// The nearest integer to v, inline: the x86-64 baseline has no rounding instruction, so
-/// std::round is a library call, and the minimum image below makes three per pair
-/// (validation/bench/results/performance_history.md, "Pair geometry without library calls").
-/// Adding and subtracting 1.5·2^52
-/// leaves v rounded to an integer in the default rounding mode, in two additions. It is
+/// std::round is a library call, and the minimum image below makes three per pair. Adding and
+/// subtracting 1.5·2^52 leaves v rounded to an integer in the default rounding mode. It is
 /// std::round except at exact halves, which it rounds to even: there the two images are
 /// equally near, L/2 apart in that direction, so no pair within the lubrication or neighbour
 /// range (< L/2) ever meets one. It equals std::nearbyint for every double (tested bit for

@@ -15,11 +15,8 @@
 //   thread reads them pair by pair in one stream.
 // - full: both triangles, each block column's blocks contiguous in ascending row order, for
 //   the product on several threads, where each thread reads its own rows' block columns in
-//   one stream (reading the upper layout's blocks from both ends there took 1.2–1.4× the
-//   product's time and 1.16–1.18× a whole run's on two threads:
-//   validation/bench/results/symmetric_storage.txt; sweeping each thread's run of rows pair
-//   by pair, 1.084× a whole run's at N = 859:
-//   validation/bench/results/performance_history.md, "A numbered by slabs").
+//   one stream (reading the upper layout's blocks from both ends there made a whole
+//   two-thread run 1.16–1.18× slower).
 //   SuspensionModel picks it when its assembly is shared over threads (N ≥ 256); below that
 //   the upper layout's product runs row by row on several threads.
 // Both layouts give the same bits (multiply). matrix() copies the values into the compressed-sparse-

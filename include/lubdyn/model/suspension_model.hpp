@@ -43,7 +43,7 @@ struct ModelParameters {
 /// A pair in contact (h ≤ 2ε at the last step boundary) and its spring. On cache lines of its
 /// own: the step-boundary passes write each contact from the thread of its pair's first row,
 /// and contacts of the two threads sharing a line made that line pass between the cores at
-/// every write (validation/bench/results/performance_history.md, "Where a two-thread step goes").
+/// every write.
 struct alignas(64) Contact {
   int i = 0, j = 0;
   Vec3 spring = Vec3::Zero();  // ξ_αβ
@@ -185,9 +185,8 @@ class SuspensionModel final : public integrators::DynamicsModel {
   };
   /// Inline: the assembly and every step-boundary pass call it once per listed pair. The
   /// difference is taken coordinate by coordinate, not as position_of(x, j) − position_of(x, i):
-  /// the same bits, but GCC 12 compiles the Vec3 difference into slower code, 1.047× the time
-  /// of a whole N = 859 run on one thread (validation/bench/results/performance_history.md,
-  /// "A regression, and a barrier fewer").
+  /// the same bits, but GCC 12 compiles the Vec3 difference into slower code (a whole run
+  /// 1.047× slower).
   PairGeometry pair_geometry(int i, int j, const double* x, double strain) const {
     const Vec3 d = box_.minimum_image(
         Vec3(x[3 * j] - x[3 * i], x[3 * j + 1] - x[3 * i + 1], x[3 * j + 2] - x[3 * i + 2]), strain);
