@@ -5,7 +5,7 @@
 # three steps are RK4 start-up with 4 solves each, so s_per_strain slightly overstates a long
 # run: ab4_s_per_strain = ms_per_solve / Δγ is the steady AB4 figure (one solve per step).
 # The first row, `defaults`, sets no solver or integrator key (solver.kind "auto"); the last
-# line is its cost per strain over CHOLMOD's, measured in this run.
+# line is its cost per strain over CHOLMOD's.
 # Usage (repository root, after building):
 #   bash bench/solver_cost.sh [lubdyn]
 set -euo pipefail

@@ -1,11 +1,10 @@
 # The machine's state for the two-thread benchmarks, from lubdyn_thread_probe (bench/); sourced
 # by threads.sh and time_breakdown.sh, not run on its own.
-# - the round trip of one cache line between two threads: 0.11-0.18 us when the host runs the
-#   two vCPUs on cores that share a cache, 0.40-0.55 us when it places them apart, and the
-#   two-thread runs then take ~1.25x their time (docs/performance.md, "Scaling
-#   with threads");
-# - private L1 work on two threads over one: 1.00 when both CPUs are free; 1.24 was seen while
-#   one was partly taken by the host ("Taking the other thread's subdomains").
+# - the round trip of one cache line between two threads: ~0.1-0.2 us when the two vCPUs
+#   share a cache, ~0.4-0.55 us when they are apart, where two-thread runs are slower
+#   (docs/performance.md, "Scaling with threads");
+# - private L1 work on two threads over one: 1.00 when both CPUs are free, more when another
+#   tenant takes part of one.
 # A hint only: a missing or failing probe (LUBDYN_PROBE: another path) never stops a series.
 probe="${LUBDYN_PROBE:-build/bench/lubdyn_thread_probe}"
 

@@ -5,9 +5,9 @@
 # takes hours), its last frame saved as CSV, then from that state short timed runs with each
 # solver setting. Prints one table row per (N, setting) and the fitted exponent of
 # seconds-per-strain ∝ N^b per setting (rows are appended to OUT/n_scaling.csv; the fit uses
-# the fastest row per N, so running the script several times into one OUT takes the noise of
-# a shared machine out). A state already in OUT is reused (so that settings
-# measured at different times see the same states). Usage (repository root, after building):
+# the fastest row per N, so several runs into one OUT take out a shared machine's noise). A
+# state already in OUT is reused, so all settings see the same states.
+# Usage (repository root, after building):
 #   bash validation/bench/n_scaling.sh [OUT=out/n_scaling] ["250 500 859 2000 4000"] ["SETTING ..."]
 # (LUBDYN=path: another build, e.g. to interleave the series of two builds, each into its own
 # OUT with copies of the same states.)

@@ -1,12 +1,10 @@
 #!/usr/bin/env bash
-# Waits for the host to run the VM's two vCPUs near each other, then measures the two-thread
-# speed-up there. On a cloud VM the cache-line round trip between the two threads is 0.11-0.18 us
-# when they share a cache and 0.34-0.55 us when they do not, and the two-thread runs of N = 859
-# take ~1.3x as long in the second case (docs/performance.md, "Scaling with threads"); the
-# placement is the host's and can stay either way for minutes or hours. This probes the round trip
-# every INTERVAL seconds (machine_check.sh) and, on the first reading under THRESHOLD, runs
-# `threads.sh LUBDYN "SETTINGS" REPEATS` (which prints the round trip before and after each
-# setting). Every probe is logged with its UTC time, so a watch that finds nothing says so.
+# Waits for the host to run the VM's two vCPUs on cores that share a cache, then measures the
+# two-thread speed-up there: the placement is the host's, can stay either way for hours, and
+# two-thread runs are slower when apart (docs/performance.md, "Scaling with threads"). This
+# probes the cache-line round trip every INTERVAL seconds (machine_check.sh) and, on the first
+# reading under THRESHOLD, runs `threads.sh LUBDYN "SETTINGS" REPEATS` (which prints the
+# round trip before and after each setting). Every probe is logged with its UTC time, so a watch that finds nothing says so.
 # Nothing else should run on the machine meanwhile: a busy core changes both readings.
 # Usage (repository root, after scripts/build.sh):
 #   bash validation/bench/near_watch.sh [LUBDYN] ["SETTINGS"] [REPEATS=3] [MAX_SECONDS=3600]
