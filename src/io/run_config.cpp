@@ -64,7 +64,7 @@ void read_common(ConfigReader& r, CommonConfig& c, const std::string& default_ou
   if (integrator == "cvode") {
     c.integrator.kind = IntegratorKind::cvode;
     c.integrator.rtol = r.number("integrator", "rtol", 1e-8, Range::open(0.0, 1.0));
-    c.integrator.atol = r.number("integrator", "atol", 1e-9, Range::open(0.0, 1.0));
+    c.integrator.atol = r.number("integrator", "atol", 1e-8, Range::open(0.0, 1.0));
     c.integrator.max_order = static_cast<int>(r.integer("integrator", "max_order", 12, Range::closed(1, 12)));
     c.integrator.max_step = r.number("integrator", "max_step", 0.0, Range::non_negative());
     const std::string events =

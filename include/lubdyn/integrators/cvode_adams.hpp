@@ -21,7 +21,7 @@ namespace lubdyn::integrators {
 
 struct CvodeOptions {
   double rtol = 1e-8;   // relative: CVODE's error weight per coordinate is 1/(rtol |y_i| + atol)
-  double atol = 1e-9;   // absolute, in particle radii (> 0: a coordinate may be 0)
+  double atol = 1e-8;   // absolute, in particle radii (> 0: a coordinate may be 0)
   int max_order = 12;
   double max_step = 0.0;  // 0: no limit
 };

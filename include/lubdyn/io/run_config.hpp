@@ -17,7 +17,7 @@ struct IntegratorConfig {
   IntegratorKind kind = IntegratorKind::ab4;
   double dt = 2e-4;            // ab4
   double rtol = 1e-8;          // cvode, relative to the particle radius
-  double atol = 1e-9;          // cvode
+  double atol = 1e-8;          // cvode
   int max_order = 12;          // cvode (Adams: 1–12)
   double max_step = 0.0;       // cvode, 0 = unlimited
 };
