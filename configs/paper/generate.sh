@@ -1,23 +1,20 @@
 #!/usr/bin/env bash
 # Writes the paper's run configs (Zhang, Kopelevich & Butler 2024, §2.3 and §4) into this
-# folder: L = 20, AB4 at Δγ = 2e-4 (ε < 0.02) or 5e-4 (ε = 0.02), δ = 0.05ε, m = 2/7, the
-# near-contact CG solve at relative residual 1e-6 (docs/performance.md),
-# steady state detected automatically ("auto"), then 100 strain units of data sampled every
-# 0.1. Seeds 1…8 are the paper's eight runs per point: pass --seed to lubdyn campaigns, or
+# folder: L = 20, δ = 0.05ε, m = 2/7, no integrator or solver keys (the defaults: the
+# validated AB4 step for each ε, configs/README.md, and solver.kind "auto", the near-contact
+# CG), steady state detected automatically ("auto"), then 100 strain units of data sampled
+# every 0.1. Seeds 1…8 are the paper's eight runs per point: pass --seed to lubdyn campaigns, or
 # edit particles.seed. Re-run this script after changing it; the JSON files are committed.
 set -euo pipefail
 cd "$(dirname "$0")"
 write() {  # name phi eps mu
-  local name=$1 phi=$2 eps=$3 mu=$4 dt=2e-4
-  if [ "$eps" = "0.02" ]; then dt=5e-4; fi
+  local name=$1 phi=$2 eps=$3 mu=$4
   cat > "$name.json" <<JSON
 {
-  "comment": "Paper run: phi = $phi, eps = $eps, mu = $mu, L = 20, AB4 dt = $dt, near-contact CG at 1e-6 (same trajectories as CHOLMOD to 5e-5 over 2 strain, ~13x faster at phi = 0.45: docs/performance.md), auto warm-up, 100 strain units of data.",
+  "comment": "Paper run: phi = $phi, eps = $eps, mu = $mu, L = 20, the default AB4 step for this eps and solver.kind auto (configs/README.md), auto warm-up, 100 strain units of data.",
   "particles":   {"volume_fraction": $phi, "box_length": 20.0, "seed": 1},
   "contact":     {"roughness": $eps, "friction": $mu, "delta_over_roughness": 0.05, "tangential_stiffness_factor": 0.2857142857},
   "lubrication": {"cutoff": 0.5, "gap_floor": 1e-6},
-  "integrator":  {"kind": "ab4", "dt": $dt},
-  "solver":      {"kind": "cg", "preconditioner": "near_contact", "tolerance": 1e-6},
   "run":         {"warmup_strain": "auto", "max_warmup_strain": 200, "strain": 100, "sample_interval": 0.1, "checkpoint_interval": 5},
   "output":      {"dir": "out/paper/$name", "velocities": true, "contacts": false}
 }
