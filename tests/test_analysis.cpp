@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstdio>
 #include <fstream>
+#include <numbers>
 #include <random>
 
 #include "cli_helpers.hpp"
@@ -236,6 +237,36 @@ TEST(Analysis, VelocityAutocorrelationOfAr1Series) {
   ASSERT_TRUE(r.sigma2_uy);
   EXPECT_NEAR(*r.sigma2_uy, 1.0, 0.02);
   EXPECT_FALSE(r.sigma2_omega);  // no angular velocities in the file
+}
+
+// C_yy's shape in analysis.json: an oscillating velocity (u = cos(2πγ + φ_i), random
+// phases: C_yy(τ) = cos 2πτ) alternates between lobes beyond ±0.05 ten times in τ ≤ 5 and
+// has its minimum −1 at a trough τ = k + 1/2; an AR(1) decay (C = 0.8^k) never goes below −0.05.
+TEST(Analysis, AutocorrelationShapeTellsOscillationFromDecay) {
+  const int n = 200, frames = 400;
+  std::mt19937_64 rng(8);
+  std::uniform_real_distribution<double> phase(0.0, 2.0 * std::numbers::pi);
+  std::normal_distribution<double> g(0.0, 1.0);
+  SyntheticTrajectory wave, decay;
+  wave.particles = decay.particles = n;
+  std::vector<double> phi(n), u(n);
+  for (auto& p : phi) p = phase(rng);
+  for (auto& v : u) v = g(rng);
+  for (int f = 0; f < frames; ++f)
+    for (int i = 0; i < n; ++i) {
+      for (auto* t : {&wave, &decay}) t->positions.insert(t->positions.end(), {1.0, 1.0 + 0.001 * f, 1.0});
+      wave.velocities.insert(wave.velocities.end(), {0.0, std::cos(2.0 * std::numbers::pi * 0.1 * f + phi[i]), 0.0});
+      decay.velocities.insert(decay.velocities.end(), {0.0, u[i], 0.0});
+      u[i] = 0.8 * u[i] + 0.6 * g(rng);
+    }
+  const auto w = analysis::combine_runs({analyse(wave, "wave")}).at("runs")[0].at("C_yy_shape");
+  EXPECT_EQ(w.at("lobe_alternations"), 10);
+  EXPECT_NEAR(w.at("min").get<double>(), -1.0, 0.05);
+  const double at = w.at("lag_of_min").get<double>();  // one of the troughs τ = 0.5, 1.5, …
+  EXPECT_NEAR(at - std::floor(at), 0.5, 1e-9) << at;
+  const auto d = analysis::combine_runs({analyse(decay, "decay")}).at("runs")[0].at("C_yy_shape");
+  EXPECT_EQ(d.at("lobe_alternations"), 0);
+  EXPECT_GT(d.at("min").get<double>(), -0.05);
 }
 
 // Two runs: the mean and the standard error over runs, sd/√n = |D₁ − D₂|/2 for n = 2.

@@ -1,5 +1,6 @@
 #include "lubdyn/analysis/analysis_report.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -43,6 +44,29 @@ class Csv {
   std::string path_;
   std::ofstream out_;
 };
+
+/// Shape of C_yy(τ) over τ ≤ 5 strain (the paper's Fig. 8): its minimum, where it is, and the
+/// number of alternations between lobes beyond ±0.05 (noise of that size makes plain sign
+/// changes meaningless where C_yy ≈ 0): 0 for a monotone decay, 1 for one negative lobe,
+/// ≥ 2 for an oscillation. Null without velocities.
+nlohmann::json autocorrelation_shape(const RunAnalysis& r) {
+  if (!r.velocity_autocorrelation) return nullptr;
+  constexpr double kLobe = 0.05, kLagMax = 5.0;
+  const auto& c = *r.velocity_autocorrelation;
+  double smallest = 1.0, at = 0.0;
+  int alternations = 0, lobe = 0;  // +1 / −1: the sign of the last lobe beyond ±kLobe
+  for (std::size_t k = 0; k < c.lag.size() && c.lag[k] <= kLagMax + 1e-9; ++k) {
+    if (c.msd[k] < smallest) {
+      smallest = c.msd[k];
+      at = c.lag[k];
+    }
+    const int sign = c.msd[k] > kLobe ? 1 : c.msd[k] < -kLobe ? -1 : 0;
+    if (sign != 0 && lobe != 0 && sign != lobe) ++alternations;
+    if (sign != 0) lobe = sign;
+  }
+  return {{"min", smallest}, {"lag_of_min", at}, {"lobe_alternations", alternations}, {"lag_max", kLagMax},
+          {"lobe_threshold", kLobe}};
+}
 
 /// Standard error over the runs (null below two runs or when one lacks the value).
 nlohmann::json stderr_of(const std::vector<RunAnalysis>& runs, std::optional<double> RunAnalysis::*field) {
@@ -118,7 +142,8 @@ nlohmann::json combine_runs(const std::vector<RunAnalysis>& runs) {
                          {"wavelength", r.layer_order.wavelength}}},
                        {"N_c", value_or_null(r.contacts_per_particle)},
                        {"sigma2_Uy", value_or_null(r.sigma2_uy)},
-                       {"sigma2_Omega", value_or_null(r.sigma2_omega)}});
+                       {"sigma2_Omega", value_or_null(r.sigma2_omega)},
+                       {"C_yy_shape", autocorrelation_shape(r)}});
   }
   return {{"n_runs", runs.size()},
           {"box_length", value_or_null(runs.front().box_length)},
