@@ -1,0 +1,177 @@
+#!/usr/bin/python3
+"""The paper's section-4 claims tested on the committed campaign tables.
+
+Usage: /usr/bin/python3 validation/paper/claims.py [validation/paper]
+Reads DIR/{fig3b,fig9a,fig9b}/campaign.json (as `lubdyn campaign aggregate` writes them) and
+the per-run DIR/*/runs/*/analysis.json, writes DIR/claims.json (id, the paper's statement,
+the numbers with standard errors and seeds, holds: true / false / null when the data are not
+there yet) and prints the table for DIR/README.md. "Significant" means a difference of more
+than twice the combined standard error over seeds.
+"""
+import glob
+import json
+import math
+import os
+import sys
+
+DIR = sys.argv[1] if len(sys.argv) > 1 else os.path.dirname(os.path.abspath(__file__))
+SMOOTH, ROUGH = 0.002, 0.02
+
+
+def load(name):
+    path = os.path.join(DIR, name, "campaign.json")
+    return json.load(open(path)) if os.path.exists(path) else {"points": []}
+
+
+CAMPAIGNS = {name: load(name) for name in ("fig3b", "fig9a", "fig9b")}
+
+
+def point(campaign, **wanted):
+    """The aggregated point whose parameters match (phi defaults to 0.45 where not swept)."""
+    for p in CAMPAIGNS[campaign]["points"]:
+        params = dict(p["parameters"])
+        params.setdefault("particles.volume_fraction", 0.45)
+        keys = {"phi": "particles.volume_fraction", "eps": "contact.roughness", "mu": "contact.friction"}
+        if all(abs(params.get(keys[k], float("nan")) - v) < 1e-9 for k, v in wanted.items()):
+            return p
+    return None
+
+
+def value(campaign, key, **wanted):
+    p = point(campaign, **wanted)
+    if p is None or p.get(key) is None or p["finished"] < 2 or p.get(key + "_stderr") is None:
+        return None
+    return {"mean": p[key], "stderr": p[key + "_stderr"], "seeds": p["finished"]}
+
+
+def greater(a, b):
+    """a significantly above b: True / False, None without data."""
+    if a is None or b is None:
+        return None
+    return a["mean"] - b["mean"] > 2.0 * math.hypot(a["stderr"], b["stderr"])
+
+
+def all_of(values):
+    return None if any(v is None for v in values) else all(values)
+
+
+def series(campaign, key, axis, values, **fixed):
+    return {f"{axis}={v:g}": value(campaign, key, **{axis: v}, **fixed) for v in values}
+
+
+PHIS = [0.25, 0.3, 0.35, 0.4, 0.45]
+MUS = [0.0, 0.1, 0.18, 0.25, 0.5, 0.75, 1.0]
+claims = []
+
+
+def claim(cid, statement, numbers, holds, how):
+    claims.append({"id": cid, "statement": statement, "numbers": numbers, "holds": holds, "test": how})
+
+
+# C1 / C3: D_yy against phi.
+for cid, mu, text in (("C1", 0.0, "mu = 0: D_yy is non-monotonic in phi (rises, then falls at large phi), both eps"),
+                      ("C3", 0.5, "mu = 0.5: D_yy rises monotonically with phi, both eps")):
+    numbers, verdicts = {}, []
+    for eps in (SMOOTH, ROUGH):
+        s = series("fig3b", "D_yy", "phi", PHIS, eps=eps, mu=mu)
+        numbers[f"eps={eps:g}"] = s
+        d = [s[f"phi={p:g}"] for p in PHIS]
+        if any(x is None for x in d):
+            verdicts.append(None)
+        elif mu == 0.0:
+            top = max(range(len(d)), key=lambda k: d[k]["mean"])
+            verdicts.append(top < len(d) - 1 and greater(d[top], d[-1]))
+        else:
+            verdicts.append(greater(d[-1], d[0]) and not any(greater(d[k], d[k + 1]) for k in range(len(d) - 1)))
+    how = ("interior maximum significantly above D_yy(0.45)" if mu == 0.0
+           else "D_yy(0.45) significantly above D_yy(0.25) and no significant decrease between neighbours")
+    claim(cid, text, numbers, all_of(verdicts), how)
+
+# C4: rough below smooth at phi = 0.45, mu = 0.
+r, s = value("fig9a", "D_yy", eps=ROUGH, mu=0.0), value("fig9a", "D_yy", eps=SMOOTH, mu=0.0)
+claim("C4", "phi = 0.45, mu = 0: rough (eps = 2e-2) spheres diffuse less than smooth (2e-3)",
+      {"rough": r, "smooth": s}, greater(s, r), "D_yy(smooth) significantly above D_yy(rough)")
+
+# C5 / C7, C9, C10: rise with mu, faster for rough.
+for cid, key, text in (("C5", "D_yy", "D_yy rises with mu at phi = 0.45, faster for rough spheres (C7)"),
+                       ("C9", "sigma2_Omega", "sigma_Omega^2 rises with mu, faster for rough spheres"),
+                       ("C10", "sigma2_Uy", "sigma_U^2 rises with mu, faster for rough spheres")):
+    numbers = {f"eps={e:g}": series("fig9a", key, "mu", MUS, eps=e) for e in (SMOOTH, ROUGH)}
+    rises = all_of([greater(numbers[f"eps={e:g}"]["mu=1"], numbers[f"eps={e:g}"]["mu=0"]) for e in (SMOOTH, ROUGH)])
+    faster = None
+    ends = [numbers[f"eps={e:g}"][k] for e in (SMOOTH, ROUGH) for k in ("mu=0", "mu=0.25")]
+    if all(x is not None for x in ends):
+        faster = (ends[3]["mean"] - ends[2]["mean"]) > (ends[1]["mean"] - ends[0]["mean"])
+    claim(cid, text, numbers, all_of([rises, faster]),
+          "value(mu = 1) significantly above value(mu = 0) for both eps, and the rise from mu = 0 to 0.25 larger for rough")
+
+# C6: rough above smooth for mu >= 0.25.
+pairs = {f"mu={m:g}": {"rough": value("fig9a", "D_yy", eps=ROUGH, mu=m), "smooth": value("fig9a", "D_yy", eps=SMOOTH, mu=m)}
+         for m in (0.25, 0.5, 0.75, 1.0)}
+claim("C6", "rough spheres diffuse more than smooth for mu >= 0.25", pairs,
+      all_of([greater(v["rough"], v["smooth"]) for v in pairs.values()]), "D_yy(rough) significantly above D_yy(smooth) at each mu >= 0.25")
+
+# C8: S_max of rough spheres falls by more than 10x from mu = 0 to 0.25, then levels off.
+s_max = series("fig9a", "S_max", "mu", MUS, eps=ROUGH)
+holds = None
+if all(v is not None for v in s_max.values()):
+    drop = s_max["mu=0"]["mean"] / s_max["mu=0.25"]["mean"]
+    level = all(0.5 < s_max[f"mu={m:g}"]["mean"] / s_max["mu=0.25"]["mean"] < 2.0 for m in (0.5, 0.75, 1.0))
+    holds = drop > 10.0 and level
+claim("C8", "S_max of rough spheres falls by more than 10x from mu = 0 to 0.25, then levels off", s_max, holds,
+      "S_max(0)/S_max(0.25) > 10 and S_max(mu >= 0.5) within a factor 2 of S_max(0.25); S_max = the S(q_y) peak over 1.6 <= lambda <= 2.4")
+
+# C11: rough frictionless spheres have more contacts per particle than smooth.
+r, s = value("fig9a", "N_c", eps=ROUGH, mu=0.0), value("fig9a", "N_c", eps=SMOOTH, mu=0.0)
+claim("C11", "rough frictionless spheres have more contacts per particle than smooth (Fig. 6b)", {"rough": r, "smooth": s},
+      greater(r, s), "N_c(rough) significantly above N_c(smooth) at mu = 0")
+
+# C12: at mu = 0.18, D_yy changes little with eps.
+at = {f"eps={e:g}": value("fig9b", "D_yy", eps=e, mu=0.18) for e in (0.002, 0.0038, 0.01, 0.02)}
+holds = None
+if all(v is not None for v in at.values()):
+    means = [v["mean"] for v in at.values()]
+    holds = (max(means) - min(means)) / (sum(means) / len(means)) < 0.2
+claim("C12", "at mu = 0.18, D_yy changes little with eps (Fig. 9b)", at, holds, "spread (max - min) / mean below 20%")
+
+# C13: steady state by strain ~20, except rough frictionless at phi = 0.45 (~80).
+steady = {}
+for name, c in CAMPAIGNS.items():
+    for p in c["points"]:
+        if p.get("steady_state_strain") is not None:
+            steady[f"{name}:{p['point']}"] = {"mean": p["steady_state_strain"], "stderr": p.get("steady_state_strain_stderr"),
+                                               "seeds": p["finished"]}
+rough_free = value("fig9a", "steady_state_strain", eps=ROUGH, mu=0.0)
+others = [v["mean"] for k, v in steady.items() if not (k.startswith("fig9a:") and "friction-0_roughness-0.02" in k)]
+holds = None if rough_free is None or not others else (max(others) <= 30.0 and rough_free["mean"] > 40.0)
+claim("C13", "steady state by strain ~20, except rough frictionless spheres at phi = 0.45 (~80)",
+      {"rough_frictionless": rough_free, "largest_other": max(others) if others else None}, holds,
+      "every other point steady by strain 30 (mean over seeds) and the rough frictionless one after 40")
+
+# C14 and C15 from the per-run analyses.
+def runs_of(campaign, **wanted):
+    p = point(campaign, **wanted)
+    if p is None:
+        return []
+    return [json.load(open(f))["runs"][0] for f in sorted(glob.glob(os.path.join(DIR, campaign, "runs", p["point"] + "_seed-*", "analysis.json")))]
+
+
+gamma0 = {f"eps={e:g},mu={m:g}": [r["gamma0_y"] for r in runs_of("fig9a", eps=e, mu=m)] for e in (SMOOTH, ROUGH) for m in (0.0, 0.25)}
+flat = [g for v in gamma0.values() for g in v]
+claim("C14", "the diffusive regime starts gamma0 = 30-70 strain after steady state (MSD linear after)", gamma0,
+      None if not flat else all(30.0 <= g <= 70.0 for g in flat),
+      "every run's gamma0 (analysis.json: where the MSD's local log-slope stays within 0.85-1.15) in [30, 70]")
+shape = {f"eps={e:g},mu={m:g}": [r.get("C_yy_shape") for r in runs_of("fig9a", eps=e, mu=m)] for e in (ROUGH,) for m in (0.0, 0.25)}
+holds = None
+if all(shape.values()) and all(all(s is not None for s in v) for v in shape.values()):
+    osc = lambda runs: sum(s["lobe_alternations"] >= 2 for s in runs) > len(runs) / 2
+    holds = osc(shape["eps=0.02,mu=0"]) and not osc(shape["eps=0.02,mu=0.25"])
+claim("C15", "C_yy oscillates for rough frictionless spheres and not at mu = 0.25 (Fig. 8)", shape, holds,
+      "most seeds' C_yy alternate between lobes beyond +-0.05 at least twice for tau <= 5 at mu = 0, not at mu = 0.25")
+
+json.dump({"claims": claims}, open(os.path.join(DIR, "claims.json"), "w"), indent=1)
+print("| claim | the paper | holds | test |")
+print("|---|---|---|---|")
+for c in claims:
+    verdict = {True: "yes", False: "**no**", None: "not yet (data missing)"}[c["holds"]]
+    print(f"| {c['id']} | {c['statement']} | {verdict} | {c['test']} |")

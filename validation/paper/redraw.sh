@@ -1,0 +1,17 @@
+#!/usr/bin/env bash
+# Redraw every figure of validation/paper/ from the committed tables and re-test the claims:
+#   bash validation/paper/redraw.sh
+# fig3b/campaign_*.png (against phi), fig9a/ and fig9b/campaign_*.png (against mu),
+# claims.json and claims_table.md. Uses Debian's /usr/bin/python3 (numpy, matplotlib).
+set -euo pipefail
+cd "$(dirname "$0")/../.."
+declare -A x_axis=([fig3b]=particles.volume_fraction [fig9a]=contact.friction [fig9b]=contact.friction)
+for fig in fig3b fig9a fig9b; do
+  if [ -f "validation/paper/$fig/campaign.json" ]; then
+    /usr/bin/python3 scripts/plot_campaign.py "validation/paper/$fig" --x "${x_axis[$fig]}"
+  else
+    echo "redraw: validation/paper/$fig/campaign.json not there yet"
+  fi
+done
+/usr/bin/python3 validation/paper/claims.py validation/paper > validation/paper/claims_table.md
+echo "redraw: validation/paper/claims.json, validation/paper/claims_table.md"
