@@ -2,6 +2,7 @@
 """Time-step study table: each (eps, mu, dt, CG tolerance) run against the paper step's run.
 
 Usage: /usr/bin/python3 validation/paper/timestep/make_table.py CAMPAIGN_DIR > table.csv
+       /usr/bin/python3 validation/paper/timestep/make_table.py --markdown table.csv  (README table)
 
 CAMPAIGN_DIR is the study's campaign directory (validation/paper/timestep/campaign.json run by
 `lubdyn campaign`). Per run: the production means of N_c, sigma2_Uy and sigma2_Omega from the
@@ -71,8 +72,8 @@ def main(directory):
         ref = reference.get((r["roughness"], r["friction"]))
         row = {c: r[c] for c in columns if c in r}
         for k in keys:
-            if ref is None:
-                row[k + "_z"] = ""
+            if ref is None:  # the paper step's run of this corner is not finished yet
+                row[k + "_z"] = "-"
                 continue
             err = math.hypot(r[k + "_err"], ref[k + "_err"]) if ref is not r else 0.0
             row[k + "_z"] = "" if ref is r else f"{(r[k] - ref[k]) / err:.2f}"
@@ -82,5 +83,18 @@ def main(directory):
         out.writerow(row)
 
 
+def markdown(table):
+    rows = list(csv.DictReader(open(table)))
+    print("| eps | mu | dt | CG tol | N_c (z) | sigma2_Uy (z) | sigma2_Omega (z) | D_yy (z) | min gap | CPU-s/strain |")
+    print("|---|---|---|---|---|---|---|---|---|---|")
+    for r in rows:
+        cell = lambda k: f"{float(r[k]):.4g} ± {float(r[k + '_err']):.2g}" + (f" ({r[k + '_z']})" if r[k + "_z"] else " (ref.)")
+        print(f"| {r['roughness']} | {r['friction']} | {r['dt']} | {r['tolerance']} | {cell('N_c')} | {cell('sigma2_Uy')} | "
+              f"{cell('sigma2_Omega')} | {cell('D_yy')} | {float(r['min_gap_production']):.2g} | {float(r['cpu_s_per_strain']):.1f} |")
+
+
 if __name__ == "__main__":
-    main(sys.argv[1])
+    if sys.argv[1] == "--markdown":
+        markdown(sys.argv[2])
+    else:
+        main(sys.argv[1])
