@@ -8,6 +8,7 @@ add_library(lubdyn_core
   geometry/spatial_order.cpp
   physics/lubrication.cpp
   physics/contact.cpp
+  physics/stress.cpp
   mobility/resistance_matrix.cpp
   mobility/cholmod_solver.cpp
   mobility/klu_solver.cpp

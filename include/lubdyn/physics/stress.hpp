@@ -1,0 +1,35 @@
+#pragma once
+// The particle stress of docs/model.md §11, piece by piece (stresslets in units of 6πηγ̇a³;
+// the suspension's σ_p is (6π/V) times their sum over spheres, pairs and contacts).
+#include "lubdyn/geometry/vec3.hpp"
+
+namespace lubdyn::physics {
+
+/// sym(a, b) = (abᵀ + baᵀ)/2.
+inline Mat3 symmetric_product(const Vec3& a, const Vec3& b) { return 0.5 * (a * b.transpose() + b * a.transpose()); }
+
+/// Einstein term: one sphere's own stresslet (20/3)πηa³E∞ = (10/9) E in these units.
+inline Mat3 einstein_stresslet(const Mat3& E) { return (10.0 / 9.0) * E; }
+
+/// The lubrication stresslet of a pair, both spheres together, at gap h (the caller applies
+/// the gap guard), n from α to β, with the disturbance velocities u = (Ũ_α, Ω̃_α, Ũ_β, Ω̃_β)
+/// (the order of lubrication.hpp). Its velocity part is minus the transpose of the pair's
+/// strain forces (S_U : E = −u · R̂:E), its E part the leading X^M, Y^M terms.
+Mat3 lubrication_stresslet(const Vec3& n, double h, const Mat3& E, const Eigen::Matrix<double, 12, 1>& u);
+
+/// A contact's stresslet −sym(r_αβ, F_β), F_β the force on β from α (Hertz along +n for a
+/// repulsive contact, friction −k_t ξ): repulsion gives a positive particle pressure.
+inline Mat3 contact_stresslet(const Vec3& separation, const Vec3& force_on_beta) {
+  return -symmetric_product(separation, force_on_beta);
+}
+
+/// What rheologists report of σ = 2E∞ + σ_p in simple shear (docs/model.md §11).
+struct Rheology {
+  double relative_viscosity;   // η_r = σ_xy = 1 + σ_p,xy
+  double first_normal_stress;  // N1 = σ_xx − σ_yy
+  double second_normal_stress; // N2 = σ_yy − σ_zz
+  double particle_pressure;    // Π = −tr(σ_p)/3
+};
+Rheology rheology_of(const Mat3& particle_stress);
+
+}  // namespace lubdyn::physics
