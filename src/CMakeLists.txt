@@ -19,6 +19,7 @@ add_library(lubdyn_core
   mobility/mobility_solver.cpp
   mobility/threading.cpp
   model/contact_bookkeeping.cpp
+  model/particle_stress.cpp
   model/suspension_model.cpp
   integrators/adams_bashforth4.cpp
   integrators/cvode_adams.cpp

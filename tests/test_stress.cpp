@@ -9,8 +9,12 @@
 #include <numbers>
 #include <random>
 
+#include "lubdyn/geometry/shear_box.hpp"
+#include "lubdyn/model/suspension_model.hpp"
 #include "lubdyn/physics/lubrication.hpp"
 #include "lubdyn/physics/stress.hpp"
+#include "lubdyn/simulation/initial_state.hpp"
+#include "test_helpers.hpp"
 
 namespace lubdyn {
 namespace {
@@ -97,6 +101,82 @@ TEST(Stress, RepulsiveContactGivesPositivePressure) {
   }
   const Vec3 compressional = Vec3(1.0, -1.0, 0.0).normalized();
   EXPECT_GT(physics::rheology_of(physics::contact_stresslet(2.0 * compressional, compressional)).relative_viscosity, 1.0);
+}
+
+double contract(const Mat3& a, const Mat3& b) { return (a.array() * b.array()).sum(); }
+
+// The model's σ_p, identity 10 (power balance) on a contact-free configuration (F_C = 0):
+// (V/6π) σ_hydro : E∞ = E∞:R_SE:E∞ − xᵀ(D + ΣR)x, with x the CHOLMOD solve's disturbance
+// velocities and xᵀ(D + ΣR)x from the assembled matrix. This ties the stress pass to the
+// solve: the same pairs, geometry, gap floor and numbering. Also identity 11 at the model
+// level (the Einstein part is (6π/V)(10/9)N E∞) and no contact parts without contacts.
+TEST(Stress, ModelStressBalancesThePowerOfTheSolve) {
+  const double l = 15.5;
+  const int n = 300;  // φ ≈ 0.34; from 256 particles A is numbered by slabs, not by particle
+  // Placed at radius 1.003 then shrunk to 1: every gap ≥ 0.006 > 2ε, so no contact force.
+  auto x = simulation::random_sequential_placement(n, l, 1.003, 3).positions;
+  auto params = testing::paper_parameters(1e-3, 0.0);
+  params.solver.kind = mobility::SolverKind::cholmod;
+  model::SuspensionModel m(geometry::ShearBox::lees_edwards(l), n, params);
+  const double strain = 2.0;  // a whole strain: the images of the placement (made at strain 0)
+  m.initialize_contacts(strain, x.data());
+  ASSERT_TRUE(m.contacts().empty());
+  std::vector<double> v(3 * n);
+  m.velocities(strain, x.data(), v.data());
+  const model::StressComponents s = m.particle_stress(strain, x.data());
+  const Mat3 E = geometry::imposed_strain_rate();
+  const double scale = 6.0 * std::numbers::pi / (l * l * l);
+
+  Eigen::VectorXd rows(6 * n), product(6 * n);
+  m.resistance().to_rows(m.disturbance(), rows);
+  m.resistance().multiply(rows, product);
+  const double dissipated = rows.dot(product);  // xᵀ(D + ΣR)x
+  double strain_part = 0.0;                     // E:R_SE:E = Σ_pairs S_E(E):E
+  int lubricated = 0;
+  for (const auto& pr : m.neighbour_list().pairs()) {
+    const Vec3 d = m.box().minimum_image(position_of(x.data(), pr.j) - position_of(x.data(), pr.i), strain);
+    const double h = d.norm() - 2.0;
+    if (h > params.lubrication_cutoff) continue;
+    ++lubricated;
+    strain_part += contract(physics::lubrication_stresslet(d.normalized(), std::max(h, params.gap_floor), E,
+                                                           Eigen::Matrix<double, 12, 1>::Zero()), E);
+  }
+  ASSERT_GT(lubricated, 20);
+  const double lhs = contract(s.hydrodynamic, E) / scale, rhs = strain_part - dissipated;
+  EXPECT_NEAR(lhs, rhs, 1e-9 * (std::abs(strain_part) + dissipated)) << lhs << " " << rhs;
+  EXPECT_LT((s.einstein - scale * n * (10.0 / 9.0) * E).norm(), 1e-15);
+  EXPECT_EQ(s.contact_normal.norm(), 0.0);
+  EXPECT_EQ(s.contact_tangential.norm(), 0.0);
+}
+
+// Identity 12: σ_p does not change when a particle is replaced by its Lees–Edwards image one
+// box up or down in y (shifted by ±γL in x), contacts and springs included.
+TEST(Stress, ModelStressIsInvariantUnderLeesEdwardsImages) {
+  const double l = 9.0;
+  const int n = 60;
+  const auto positions = simulation::random_sequential_placement(n, l, 1.0, 4).positions;
+  auto params = testing::paper_parameters(2e-2, 0.5);  // rough: some pairs touch
+  params.solver.kind = mobility::SolverKind::cholmod;
+  const double strain = 0.61;
+  auto stress_of = [&](const std::vector<double>& x) {
+    model::SuspensionModel m(geometry::ShearBox::lees_edwards(l), n, params);
+    m.initialize_contacts(strain, x.data());
+    for (const auto& [key, c] : m.contacts()) m.set_contact_spring(c.i, c.j, Vec3(1e-3, -2e-3, 5e-4));
+    std::vector<double> v(3 * n);
+    m.velocities(strain, x.data(), v.data());
+    return m.particle_stress(strain, x.data());
+  };
+  const auto a = stress_of(positions);
+  ASSERT_GT(a.contact_normal.norm(), 0.0);
+  for (int moved : {0, 11, 42})
+    for (int k : {-1, 1}) {
+      auto shifted = positions;
+      shifted[3 * moved] += k * strain * l;
+      shifted[3 * moved + 1] += k * l;
+      const auto b = stress_of(shifted);
+      EXPECT_LT((b.total() - a.total()).norm(), 1e-10 * a.total().norm()) << moved << " " << k;
+      EXPECT_LT((b.contact_tangential - a.contact_tangential).norm(), 1e-12 * (1.0 + a.contact_tangential.norm()));
+    }
 }
 
 }  // namespace

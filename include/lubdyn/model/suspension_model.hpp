@@ -55,6 +55,15 @@ struct alignas(64) Contact {
   double gap = 0.0;
 };
 
+/// The particle stress σ_p (docs/model.md §11) by part, in units of ηγ̇; total() is σ_p.
+struct StressComponents {
+  Mat3 einstein = Mat3::Zero();
+  Mat3 hydrodynamic = Mat3::Zero();        // pair lubrication stresslets
+  Mat3 contact_normal = Mat3::Zero();      // Hertz
+  Mat3 contact_tangential = Mat3::Zero();  // friction springs
+  Mat3 total() const { return einstein + hydrodynamic + contact_normal + contact_tangential; }
+};
+
 struct ModelCounters {
   std::int64_t mobility_solves = 0;
   std::int64_t gap_floor_uses = 0;  // pair evaluations that used the gap floor
@@ -160,6 +169,10 @@ class SuspensionModel final : public integrators::DynamicsModel {
   const Eigen::VectorXd& disturbance() const { return solution_; }
   /// Full angular velocity Ω∞ + Ω̃ of particle i from the most recent solve.
   Vec3 angular_velocity(int i) const;
+  /// σ_p at (strain, x) from the most recent solve's disturbance velocities (call velocities()
+  /// at that state first), the springs of the registered contacts and the pair geometry the
+  /// assembly uses (gap floor included). Lees–Edwards boxes only (V = L³).
+  StressComponents particle_stress(double strain, const double* x) const;
   /// Smallest gap among neighbour pairs at (strain, x), without a solve.
   double minimum_gap(double strain, const double* x);
   /// Smallest gap among neighbour pairs at the latest state seen — the end of the last step
