@@ -162,6 +162,12 @@ TEST_F(CampaignCli, RunsAggregatesAndRerunsNothing) {
   for (const auto& p : table["points"]) {
     EXPECT_EQ(p["finished"], 2);
     EXPECT_FALSE(p["D_yy_stderr"].is_null());  // standard error over the 2 seeds
+    // The rheology from each run's stress series (analyze), aggregated the same way; the
+    // particles add to the solvent's viscosity.
+    ASSERT_TRUE(p["eta_r"].is_number()) << p.dump();
+    EXPECT_GT(p["eta_r"].get<double>(), 1.0);
+    EXPECT_FALSE(p["eta_r_stderr"].is_null());
+    for (const char* key : {"N1", "N2", "particle_pressure"}) EXPECT_TRUE(p[key].is_number()) << key;
   }
   const auto stamp = fs::last_write_time(dir / "a" / "runs" / "friction-0_seed-1" / "summary.json");
   r = testing::run_lubdyn("campaign " + file.string() + " --jobs 2 --out " + (dir / "a").string(), dir);

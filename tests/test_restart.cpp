@@ -178,7 +178,8 @@ TEST_F(Restart, SigkillThenResumeIsBitwiseIdentical) {
   expect_same_datasets(base_ / "uninterrupted", out,
                        {"/particles/all/position/value", "/particles/all/velocity/value",
                         "/particles/all/angular_velocity/value", "/observables/contacts_per_particle/value",
-                        "/contacts/spring", "/particles/all/position/time"});
+                        "/contacts/spring", "/particles/all/position/time", "/observables/stress/value",
+                        "/observables/stress_contact_tangential/value"});
   const auto j1 = read_summary(base_ / "uninterrupted"), j2 = read_summary(out);
   EXPECT_EQ(j1.at("mobility_solves"), j2.at("mobility_solves"));
   EXPECT_EQ(j1.at("contacts_per_particle_mean"), j2.at("contacts_per_particle_mean"));
@@ -233,7 +234,7 @@ TEST_F(Restart, SlabNumberedRunExtendedByResumeIsBitwiseIdentical) {
   ASSERT_GE(j1.at("N").get<int>(), 256) << "below the slab numbering's threshold";
   expect_same_datasets(base_ / "slab-whole", base_ / "slab-part",
                        {"/particles/all/position/value", "/particles/all/velocity/value",
-                        "/particles/all/angular_velocity/value"});
+                        "/particles/all/angular_velocity/value", "/observables/stress/value"});
   EXPECT_EQ(j1.at("cg_iterations"), j2.at("cg_iterations"));
 }
 
@@ -325,7 +326,7 @@ TEST(Threads, NearContactCgOnTwoThreadsIsBitwiseIdenticalToOne) {
     }
     const fs::path one = base / run_name(subdomain_size, schwarz, 1), two = base / run_name(subdomain_size, schwarz, 2);
     expect_same_datasets(one, two, {"/particles/all/position/value", "/particles/all/velocity/value",
-                                    "/particles/all/angular_velocity/value"});
+                                    "/particles/all/angular_velocity/value", "/observables/stress/value"});
     const auto j1 = read_summary(one), j2 = read_summary(two);
     EXPECT_EQ(j1.at("cg_iterations"), j2.at("cg_iterations"));
     EXPECT_EQ(j2.at("threads").get<int>(), 2);
@@ -357,7 +358,7 @@ TEST(Threads, SharedAssemblyOnTwoThreadsIsBitwiseIdenticalToOne) {
   const auto j1 = read_summary(base / "t1");
   ASSERT_GE(j1.at("N").get<int>(), 256) << "below the threaded assembly's threshold";
   expect_same_datasets(base / "t1", base / "t2", {"/particles/all/position/value", "/particles/all/velocity/value",
-                                                  "/particles/all/angular_velocity/value"});
+                                                  "/particles/all/angular_velocity/value", "/observables/stress/value"});
   EXPECT_EQ(j1.at("cg_iterations"), read_summary(base / "t2").at("cg_iterations"));
 }
 

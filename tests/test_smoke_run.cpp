@@ -6,6 +6,7 @@
 
 #include <cmath>
 #include <fstream>
+#include <numbers>
 
 #include "cli_helpers.hpp"
 #include "lubdyn/io/run_config.hpp"
@@ -47,7 +48,7 @@ TEST(SmokeRun, HundredParticlesOneStrainUnit) {
   double parts = 0.0;
   // Every part does work in a run of 5000 steps with frames (a timer that is not wired in
   // reads 0 and fails here).
-  for (const char* part : {"setup", "neighbour_list", "assembly", "mobility_solve", "contacts", "output"}) {
+  for (const char* part : {"setup", "neighbour_list", "assembly", "mobility_solve", "contacts", "stress", "output"}) {
     const double seconds = breakdown.at(part).get<double>();
     EXPECT_GT(seconds, 0.0) << part;
     parts += seconds;
@@ -69,6 +70,43 @@ TEST(SmokeRun, HundredParticlesOneStrainUnit) {
   for (double v : values) ASSERT_TRUE(std::isfinite(v));
   H5Sclose(space);
   H5Dclose(set);
+
+  // The stress series (docs/model.md §11): frames × 3 × 3; the total is the sum of its four
+  // parts; frames 1 … 4 are the means over their 0.25 strain each, so their mean is the
+  // production mean that summary.json's η_r, N1, N2 and Π come from (to rounding); the
+  // Einstein part alone is 2.5φ in η_r.
+  auto read = [&](const char* name) {
+    const hid_t d = H5Dopen2(file, name, H5P_DEFAULT);
+    std::vector<double> v(dims[0] * 9);
+    EXPECT_GE(H5Dread(d, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, v.data()), 0) << name;
+    H5Dclose(d);
+    return v;
+  };
+  const auto total = read("/observables/stress/value");
+  std::vector<double> parts_sum(total.size(), 0.0);
+  for (const char* part : {"/observables/stress_einstein/value", "/observables/stress_hydrodynamic/value",
+                           "/observables/stress_contact_normal/value", "/observables/stress_contact_tangential/value"}) {
+    const auto p = read(part);
+    for (std::size_t k = 0; k < p.size(); ++k) parts_sum[k] += p[k];
+  }
+  for (std::size_t k = 0; k < total.size(); ++k) EXPECT_NEAR(total[k], parts_sum[k], 1e-12 * (1.0 + std::abs(total[k])));
+  double xy = 0, xx_yy = 0, yy_zz = 0, trace = 0;
+  for (std::size_t f = 1; f < dims[0]; ++f) {
+    const double* s = total.data() + 9 * f;
+    xy += s[1] / 4.0;
+    xx_yy += (s[0] - s[4]) / 4.0;
+    yy_zz += (s[4] - s[8]) / 4.0;
+    trace += (s[0] + s[4] + s[8]) / 4.0;
+  }
+  EXPECT_NEAR(summary.at("eta_r").get<double>(), 1.0 + xy, 1e-12);
+  EXPECT_NEAR(summary.at("N1").get<double>(), xx_yy, 1e-12);
+  EXPECT_NEAR(summary.at("N2").get<double>(), yy_zz, 1e-12);
+  EXPECT_NEAR(summary.at("particle_pressure").get<double>(), -trace / 3.0, 1e-12);
+  // φ of the N spheres actually placed (the config's 0.3 rounds to a whole N).
+  const double l = summary.at("box_length").get<double>();
+  const double phi = summary.at("N").get<double>() * (4.0 * std::numbers::pi / 3.0) / (l * l * l);
+  EXPECT_GT(summary.at("eta_r").get<double>(), 1.0 + 2.5 * phi);
+  EXPECT_NEAR(summary.at("eta_r_components").at("einstein").get<double>(), 2.5 * phi, 1e-12);
   H5Fclose(file);
 }
 

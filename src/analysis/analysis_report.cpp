@@ -100,6 +100,36 @@ nlohmann::json peak_wavelength_of_mean(const std::vector<RunAnalysis>& runs) {
 
 }  // namespace
 
+namespace {
+
+const char* const kRheologyKeys[4] = {"eta_r", "N1", "N2", "particle_pressure"};
+
+/// The rheology keys with standard errors: over runs, or over one run's 4 blocks; null when
+/// an input has no stress series.
+void add_rheology(nlohmann::json& out, const std::vector<RunAnalysis>& runs) {
+  for (int q = 0; q < 4; ++q) {
+    std::vector<double> values;
+    for (const auto& r : runs)
+      if (r.rheology) values.push_back((*r.rheology)[static_cast<std::size_t>(q)]);
+    const std::string key = kRheologyKeys[q];
+    if (values.size() != runs.size() || values.empty()) {
+      out[key] = nullptr;
+      out[key + "_stderr"] = nullptr;
+      continue;
+    }
+    auto m = mean_and_standard_error(values);
+    if (runs.size() == 1) {
+      std::vector<double> blocks;
+      for (const auto& b : runs[0].rheology_blocks) blocks.push_back(b[static_cast<std::size_t>(q)]);
+      m.stderr_ = blocks.size() >= 2 ? mean_and_standard_error(blocks).stderr_ : std::nullopt;
+    }
+    out[key] = m.mean;
+    out[key + "_stderr"] = value_or_null(m.stderr_);
+  }
+}
+
+}  // namespace
+
 nlohmann::json combine_runs(const std::vector<RunAnalysis>& runs) {
   std::vector<double> dyy, dzz, gamma0;
   for (const auto& r : runs) {
@@ -143,9 +173,10 @@ nlohmann::json combine_runs(const std::vector<RunAnalysis>& runs) {
                        {"N_c", value_or_null(r.contacts_per_particle)},
                        {"sigma2_Uy", value_or_null(r.sigma2_uy)},
                        {"sigma2_Omega", value_or_null(r.sigma2_omega)},
-                       {"C_yy_shape", autocorrelation_shape(r)}});
+                       {"C_yy_shape", autocorrelation_shape(r)},
+                       {"eta_r", r.rheology ? nlohmann::json((*r.rheology)[0]) : nlohmann::json(nullptr)}});
   }
-  return {{"n_runs", runs.size()},
+  nlohmann::json combined = {{"n_runs", runs.size()},
           {"box_length", value_or_null(runs.front().box_length)},
           {"D_yy", yy.mean},
           {"D_yy_stderr", value_or_null(yy.stderr_)},
@@ -173,7 +204,11 @@ nlohmann::json combine_runs(const std::vector<RunAnalysis>& runs) {
                             "averaged over blocks of 5 strain (strain from the first analysed frame); "
                             "every frame in layer_order.csv"},
             {"g", "g(r, theta): theta about the y axis, both orientations of each pair, normalised by "
-                  "frames N rho V_bin"}}}};
+                  "frames N rho V_bin"},
+            {"rheology", "eta_r = 1 + sigma_p,xy, N1, N2, Pi = -tr(sigma_p)/3 from /observables/stress, the mean "
+                         "over the analysed frames after frame 0; stderr over runs, or over 4 blocks of one run"}}}};
+  add_rheology(combined, runs);
+  return combined;
 }
 
 std::vector<std::string> write_report(const std::string& dir, const std::vector<RunAnalysis>& runs,

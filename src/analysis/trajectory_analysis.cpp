@@ -10,6 +10,7 @@
 
 #include "lubdyn/geometry/neighbour_list.hpp"
 #include "lubdyn/geometry/shear_box.hpp"
+#include "lubdyn/physics/stress.hpp"
 
 namespace lubdyn::analysis {
 namespace {
@@ -239,6 +240,28 @@ RunAnalysis analyze_trajectory(const io::H5mdReader& reader, const AnalysisOptio
         g.values[b] = g.counts[b] / (static_cast<double>(r.frames) * n * density * volume);
       }
     r.pair_correlation = g;
+  }
+  if (const auto stress = reader.observable_tensor("stress")) {
+    std::vector<std::array<double, 4>> per_frame;
+    for (std::int64_t k = std::max<std::int64_t>(first, 1); 9 * (k + 1) <= static_cast<std::int64_t>(stress->size()); ++k) {
+      Mat3 s;
+      for (int i = 0; i < 3; ++i)
+        for (int j = 0; j < 3; ++j) s(i, j) = (*stress)[static_cast<std::size_t>(9 * k + 3 * i + j)];
+      const physics::Rheology rh = physics::rheology_of(s);
+      per_frame.push_back({rh.relative_viscosity, rh.first_normal_stress, rh.second_normal_stress, rh.particle_pressure});
+    }
+    auto mean_of_range = [&](std::size_t from, std::size_t to) {
+      std::array<double, 4> m{};
+      for (std::size_t k = from; k < to; ++k)
+        for (int q = 0; q < 4; ++q) m[q] += per_frame[k][q] / static_cast<double>(to - from);
+      return m;
+    };
+    if (!per_frame.empty()) {
+      r.rheology = mean_of_range(0, per_frame.size());
+      const std::size_t per_block = per_frame.size() / 4;
+      if (per_block >= 4)
+        for (std::size_t b = 0; b < 4; ++b) r.rheology_blocks.push_back(mean_of_range(b * per_block, (b + 1) * per_block));
+    }
   }
   if (const auto nc = reader.observable("contacts_per_particle")) {
     // Sampled with the frames (one value per frame) unless a foreign file says otherwise.

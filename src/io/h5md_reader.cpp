@@ -144,6 +144,17 @@ std::optional<std::string> H5mdReader::config_json() const {
   return hdf5::read_string_attribute(group, "config_json");
 }
 
+std::optional<std::vector<double>> H5mdReader::observable_tensor(const std::string& name) const {
+  const std::string dataset = "/observables/" + name + "/value";
+  if (!hdf5::exists(static_cast<hid_t>(file_), dataset)) return std::nullopt;
+  std::vector<hsize_t> shape;
+  auto v = hdf5::read_dataset<double>(static_cast<hid_t>(file_), dataset, &shape);
+  if (shape.size() != 3 || shape[1] != 3 || shape[2] != 3)
+    throw TrajectoryError(path_ + ": " + dataset + " must be frames × 3 × 3");
+  if (static_cast<std::int64_t>(v.size()) > 9 * frames_) v.resize(static_cast<std::size_t>(9 * frames_));
+  return v;
+}
+
 std::optional<double> H5mdReader::config_roughness() const {
   const auto text = config_json();
   if (!text) return std::nullopt;

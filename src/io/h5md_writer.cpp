@@ -17,6 +17,10 @@
 namespace lubdyn::io {
 namespace {
 
+// /observables/NAME of σ_p and its parts, in FrameData::stress's order.
+constexpr std::array<const char*, 5> kStressSeries = {"stress", "stress_einstein", "stress_hydrodynamic",
+                                                      "stress_contact_normal", "stress_contact_tangential"};
+
 using hdf5::check;
 using hdf5::check_id;
 using hdf5::Handle;
@@ -145,6 +149,7 @@ class H5mdWriter final : public TrajectoryWriter {
       edges_.append(f.step, f.strain, edges.data());
       const double offset = f.strain * l;
       offset_.append(f.step, f.strain, &offset);
+      for (std::size_t k = 0; k < kStressSeries.size(); ++k) stress_[k].append(f.step, f.strain, f.stress[k].data());
     }
     if (layout_.contacts) {
       const std::int64_t first = static_cast<std::int64_t>(contact_pair_.rows());
@@ -211,6 +216,9 @@ class H5mdWriter final : public TrajectoryWriter {
       sigma2_omega_ = TimeSeries(Create{}, observables, "sigma2_Omega", H5T_NATIVE_DOUBLE, {});
     }
     if (periodic()) offset_ = TimeSeries(Create{}, observables, "lees_edwards_offset", H5T_NATIVE_DOUBLE, {});
+    if (periodic())
+      for (std::size_t k = 0; k < kStressSeries.size(); ++k)
+        stress_[k] = TimeSeries(Create{}, observables, kStressSeries[k], H5T_NATIVE_DOUBLE, {3, 3});
     if (layout_.contacts) {
       Handle contacts(hdf5::create_group(file_, "contacts"));
       contact_first_ = TimeSeries(Create{}, contacts, "first", H5T_NATIVE_INT64, {});
@@ -246,6 +254,9 @@ class H5mdWriter final : public TrajectoryWriter {
       sigma2_omega_ = TimeSeries(Reopen{}, observables, "sigma2_Omega", H5T_NATIVE_DOUBLE, keep);
     }
     if (periodic()) offset_ = TimeSeries(Reopen{}, observables, "lees_edwards_offset", H5T_NATIVE_DOUBLE, keep);
+    if (periodic())
+      for (std::size_t k = 0; k < kStressSeries.size(); ++k)
+        stress_[k] = TimeSeries(Reopen{}, observables, kStressSeries[k], H5T_NATIVE_DOUBLE, keep);
     if (layout_.contacts) {
       Handle contacts(hdf5::open_group(file_, "contacts"));
       contact_first_ = TimeSeries(Reopen{}, contacts, "first", H5T_NATIVE_INT64, keep);
@@ -270,6 +281,7 @@ class H5mdWriter final : public TrajectoryWriter {
   Handle file_;
   TimeSeries edges_, position_, velocity_, angular_velocity_, contacts_, gap_floor_, offset_,
       sigma2_uy_, sigma2_omega_, contact_first_, contact_count_;
+  std::array<TimeSeries, 5> stress_;
   Series contact_pair_, contact_spring_, contact_velocity_, contact_gap_;
   std::int64_t frames_ = 0;
 };

@@ -20,7 +20,10 @@ nlohmann::json checkpoint_meta_json(const RunCheckpointMeta& m, double segment_w
                                                                   : nlohmann::json(nullptr)},
       {"next_checkpoint", p.next_checkpoint},
       {"wall_seconds", p.wall_before + segment_wall},
-      {"segments", p.segments}};
+      {"segments", p.segments},
+      {"stress_since_frame", p.stress_since_frame},
+      {"strain_since_frame", p.strain_since_frame},
+      {"stress_production", p.stress_production}};
   return {{"lubdyn_version", version},
           {"config", m.config},
           {"N", m.start.particles},
@@ -58,6 +61,13 @@ RunCheckpointMeta read_checkpoint_meta(const nlohmann::json& j, const std::strin
     q.next_checkpoint = p.at("next_checkpoint").get<double>();
     q.wall_before = p.at("wall_seconds").get<double>();
     q.segments = p.at("segments").get<int>() + 1;
+    if (p.contains("stress_production")) {  // absent in checkpoints written before the stress
+      q.stress_since_frame = p.at("stress_since_frame").get<std::vector<double>>();
+      q.strain_since_frame = p.at("strain_since_frame").get<double>();
+      q.stress_production = p.at("stress_production").get<std::vector<double>>();
+      if (q.stress_since_frame.size() != 36 || q.stress_production.size() != 36)
+        throw CheckpointError(path + ": stress integrals of the wrong size");
+    }
     m.steady_state = j.at("steady_state");
     return m;
   } catch (const nlohmann::json::exception& e) {

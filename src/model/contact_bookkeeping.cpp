@@ -58,14 +58,21 @@ void SuspensionModel::for_each_pair_by_rows(Body body) {
 
 void SuspensionModel::begin_step(double strain, const double* x, double* dxdt) {
   evaluate(strain, x, dxdt);  // its assembly refreshed the index
-  const ScopedSeconds timed(times_.contacts);
-  sync_event_slots();
-  if (all_contacts_indexed()) {
-    for_each_pair_by_rows([&](std::size_t k, int) {
-      if (Contact* c = contact_of_pair_[k]) update_kinematics(*c, strain, x);
-    });
-  } else {  // a contact outside the list (set_contact_spring): every contact, from the map
-    for (auto& [key, c] : contacts_) update_kinematics(c, strain, x);
+  {
+    const ScopedSeconds timed(times_.contacts);
+    sync_event_slots();
+    if (all_contacts_indexed()) {
+      for_each_pair_by_rows([&](std::size_t k, int) {
+        if (Contact* c = contact_of_pair_[k]) update_kinematics(*c, strain, x);
+      });
+    } else {  // a contact outside the list (set_contact_spring): every contact, from the map
+      for (auto& [key, c] : contacts_) update_kinematics(c, strain, x);
+    }
+  }
+  // The stress of the step's start state, from its solve and springs (docs/model.md §11).
+  if (box_.periodic()) {
+    const ScopedSeconds timed(times_.stress);
+    step_stress_ = particle_stress(strain, x);
   }
 }
 

@@ -1,6 +1,8 @@
 // SuspensionModel::particle_stress: σ_p = (6π/V)[Σ_α (10/9)E∞ + Σ_pairs S_αβ + Σ_contacts
 // (−sym(r_αβ, F_β))] (docs/model.md §11), over the listed pairs with the geometry and gap
-// floor of the assembly (suspension_model.cpp, visit_pair_terms).
+// floor the last assembly kept (suspension_model.cpp, visit_pair_terms).
+#include <algorithm>
+#include <cmath>
 #include <numbers>
 #include <stdexcept>
 
@@ -15,20 +17,28 @@ StressComponents SuspensionModel::particle_stress(double strain, const double* x
   const auto& law = parameters_.contact;
   StressComponents s;
   s.einstein = particles_ * physics::einstein_stresslet(E);
-  Eigen::Matrix<double, 12, 1> u;
-  for (const auto& pr : neighbours_.pairs()) {
-    const PairGeometry g = pair_geometry(pr.i, pr.j, x, strain);
-    const bool lubricated = g.gap <= parameters_.lubrication_cutoff, touching = law.in_contact(g.gap);
-    if (!lubricated && !touching) continue;
-    const Vec3 n = g.normal();
-    if (lubricated) {
-      u.head<6>() = solution_.segment<6>(6 * pr.i);
-      u.tail<6>() = solution_.segment<6>(6 * pr.j);
-      s.hydrodynamic += physics::lubrication_stresslet(n, gap_guard_.effective_gap(g.gap), E, u);
+  // The stresslet of physics::lubrication_stresslet written as S = a nn + sym(n, v), from the
+  // geometry the assembly kept: a few dozen flops a pair, so that the stress at every step
+  // stays a small part of it (tests/test_stress.cpp checks it against the solve's power balance).
+  Mat3 hydrodynamic = Mat3::Zero(), normal = Mat3::Zero();
+  const auto& pairs = neighbours_.pairs();
+  for (std::size_t k = 0; k < pairs.size() && k < stress_terms_.size(); ++k) {
+    const PairStressTerms& t = stress_terms_[k];
+    const Vec3& n = t.normal;
+    if (t.lubricated) {
+      const Vec3 relative = solution_.segment<3>(6 * pairs[k].i) - solution_.segment<3>(6 * pairs[k].j);  // ΔŨ
+      const Vec3 spin = solution_.segment<3>(6 * pairs[k].i + 3) + solution_.segment<3>(6 * pairs[k].j + 3);  // w
+      const Vec3 En = E * n;
+      const double nEn = n.dot(En), nU = n.dot(relative), h = t.lubrication_gap, log_gap = t.log_gap;
+      const double a = (nEn - 0.5 * nU) / h + log_gap * (nU - 2.0 * nEn) / 3.0;
+      const Vec3 v = (log_gap / 3.0) * (2.0 * En - relative - spin.cross(n));
+      hydrodynamic.noalias() += a * (n * n.transpose()) + 0.5 * (n * v.transpose() + v * n.transpose());
     }
-    // Hertz on β: +k_n(2ε − h)^{3/2} n (the negative of the force on α).
-    if (touching) s.contact_normal += physics::contact_stresslet(g.separation, -law.hertz_normal_force_on_alpha(n, g.gap));
+    // Hertz on β: +|F_n| n; its stresslet −sym(r, F_β) = −|F_n| distance nn.
+    if (t.hertz > 0.0) normal.noalias() -= (t.hertz * t.distance) * (n * n.transpose());
   }
+  s.hydrodynamic = hydrodynamic;
+  s.contact_normal = normal;
   for (const auto& [key, c] : contacts_) {  // friction on β: −k_t ξ
     const PairGeometry g = pair_geometry(c.i, c.j, x, strain);
     s.contact_tangential += physics::contact_stresslet(g.separation, -law.tangential_stiffness * c.spring);

@@ -115,15 +115,18 @@ void SuspensionModel::set_resistance_pattern() {
   if (large)
     order = geometry::slab_order(box_, neighbours_.reference_positions(), neighbours_.reference_strain(),
                                  neighbours_.list_cutoff());
+  stress_terms_.assign(pairs.size(), PairStressTerms{});
   resistance_.set_pattern(particles_, pairs, shared ? mobility::MatrixLayout::full : mobility::MatrixLayout::upper,
                           order);
 }
 
 template <class Sink>
-double SuspensionModel::visit_pair_terms(std::size_t k, double strain, const double* x, Sink& sink) const {
+double SuspensionModel::visit_pair_terms(std::size_t k, double strain, const double* x, Sink& sink,
+                                         PairStressTerms* record) const {
   const auto& law = parameters_.contact;
   const int i = neighbours_.pairs()[k].i, j = neighbours_.pairs()[k].j;
   const PairGeometry g = pair_geometry(i, j, x, strain);
+  if (record) *record = PairStressTerms{};
   if (!(g.gap > -2.0)) return g.gap;  // coincident: the caller stops the assembly
   const bool lubricated = g.gap <= parameters_.lubrication_cutoff, touching = law.in_contact(g.gap);
   if (!lubricated && !touching) return g.gap;
@@ -131,12 +134,20 @@ double SuspensionModel::visit_pair_terms(std::size_t k, double strain, const dou
   if (lubricated) {
     const double h = gap_guard_.effective_gap(g.gap);
     const physics::LubricationBlocks blocks = physics::lubrication_resistance(normal, h);
+    // ln(1/h) from the block: tr A^αα = X^A + 2Y^A = 1/(4h) + L/3 (docs/model.md §3).
+    if (record)
+      *record = {normal, g.distance, h, 3.0 * (blocks.aa.topLeftCorner<3, 3>().trace() - 0.25 / h), 0.0, true};
     sink.lubrication(blocks, physics::lubrication_strain_forces(normal, h, geometry::imposed_strain_rate()), h,
                      gap_guard_.floored(g.gap));
   }
   if (touching) {
     // Hertz (2.6): −k_n(2ε−h)^{3/2} n on α, the opposite on β.
     sink.normal_force(law.hertz_normal_force_on_alpha(normal, g.gap));
+    if (record) {
+      record->normal = normal;
+      record->distance = g.distance;
+      record->hertz = law.hertz_normal_force_magnitude(g.gap);
+    }
     if (const Contact* c = contact_of_pair_[k]) {
       // Friction (2.10): +k_t ξ on α, −k_t ξ on β, torque n × k_t ξ on both.
       const Vec3 friction = law.tangential_stiffness * c->spring;
@@ -182,7 +193,7 @@ void SuspensionModel::assemble(double strain, const double* x) {
       resistance_.clear_pair(k);
       BothParticles<PairScan> sink{resistance_, rhs_, total, k, resistance_.position(pairs[k].i),
                                    resistance_.position(pairs[k].j)};
-      total.see(k, visit_pair_terms(k, strain, x, sink));
+      total.see(k, visit_pair_terms(k, strain, x, sink, &stress_terms_[k]));
 #ifdef LUBDYN_TRACE_CG
       crossings += was_inside != std::isfinite(resistance_.pair_gap(k));
 #endif
@@ -253,10 +264,10 @@ void SuspensionModel::assemble_by_slabs(double strain, const double* x, PairScan
         if (a_pairs[k].j < last) {
           BothParticles<PairScan> sink{resistance_, rhs_, scan, k, resistance_.position(pairs[k].i),
                                        resistance_.position(pairs[k].j)};
-          gap = visit_pair_terms(k, strain, x, sink);
+          gap = visit_pair_terms(k, strain, x, sink, &stress_terms_[k]);  // each pair once, here
         } else {
           OneParticle<PairScan> sink{resistance_, force_of(row), scan, k, p, pairs[k].i == p, true};
-          gap = visit_pair_terms(k, strain, x, sink);
+          gap = visit_pair_terms(k, strain, x, sink, &stress_terms_[k]);
         }
         scan.see(k, gap);
       }

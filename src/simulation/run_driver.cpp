@@ -207,7 +207,11 @@ class RunDriver {
                  " at strain " + std::to_string(progress_.strain),
              {i, j});
       }
+      // The stress of the step's start state, over the step (as N_c below).
+      add_stress(progress_.stress_since_frame, model_->step_stress(), progress_.strain - before);
+      progress_.strain_since_frame += progress_.strain - before;
       if (progress_.production) {
+        add_stress(progress_.stress_production, model_->step_stress(), progress_.strain - before);
         progress_.contacts_integral += nc_before * (progress_.strain - before);
         progress_.min_gap_production = std::min(progress_.min_gap_production, gap);
       } else {
@@ -326,6 +330,12 @@ class RunDriver {
     frame.gap_floor_uses = model_->counters().gap_floor_uses;
     frame.sigma2_uy = uy_square / particles_ - (uy_sum / particles_) * (uy_sum / particles_);
     frame.sigma2_omega = w_square / particles_ - (w_sum / particles_) * (w_sum / particles_);
+    // Frame 0: the start state's stress with this frame's solve; later ones: the mean over the
+    // steps since the previous frame.
+    frame.stress = progress_.next_frame == 0 ? stress_frame(model_->particle_stress(progress_.strain, state_->data()))
+                                             : stress_frame(progress_.stress_since_frame, progress_.strain_since_frame);
+    std::fill(progress_.stress_since_frame.begin(), progress_.stress_since_frame.end(), 0.0);
+    progress_.strain_since_frame = 0.0;
     std::vector<std::int64_t> pairs;
     std::vector<double> springs, slips, gaps;
     if (config_.output.contacts) {

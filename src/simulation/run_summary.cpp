@@ -2,10 +2,14 @@
 
 #include <cmath>
 
+#include "lubdyn/physics/stress.hpp"
 #include "lubdyn/simulation/integrator_factory.hpp"
 #include "lubdyn/version.hpp"
 
 namespace lubdyn::simulation {
+namespace {
+nlohmann::json rheology_json(const std::vector<double>& integral, double strain);
+}  // namespace
 
 nlohmann::json run_summary(const RunSummaryInputs& in) {
   const auto& config = in.config;
@@ -13,7 +17,7 @@ nlohmann::json run_summary(const RunSummaryInputs& in) {
   const auto& counters = in.model.counters();
   const double simulated = progress.strain - in.start.start_strain;
   const auto steady = in.detector.steady_at();
-  return {
+  nlohmann::json summary = {
       {"lubdyn_version", kVersion},
       {"N", in.start.particles},
       {"volume_fraction", in.start.volume_fraction},
@@ -54,7 +58,55 @@ nlohmann::json run_summary(const RunSummaryInputs& in) {
       {"seconds_per_strain", in.total_wall / simulated},
       {"time_breakdown", in.time_breakdown},
   };
+  if (config.run.strain > 0.0) summary.update(rheology_json(progress.stress_production, config.run.strain));
+  return summary;
 }
+
+void add_stress(std::vector<double>& integral, const model::StressComponents& s, double weight) {
+  const Mat3* parts[4] = {&s.einstein, &s.hydrodynamic, &s.contact_normal, &s.contact_tangential};
+  for (int p = 0; p < 4; ++p)
+    for (int i = 0; i < 3; ++i)
+      for (int j = 0; j < 3; ++j) integral[static_cast<std::size_t>(9 * p + 3 * i + j)] += weight * (*parts[p])(i, j);
+}
+
+std::array<std::array<double, 9>, 5> stress_frame(const std::vector<double>& integral, double strain) {
+  std::array<std::array<double, 9>, 5> f{};
+  const double scale = strain > 0.0 ? 1.0 / strain : 1.0;
+  for (int p = 0; p < 4; ++p)
+    for (int c = 0; c < 9; ++c) {
+      const double v = scale * integral[static_cast<std::size_t>(9 * p + c)];
+      f[static_cast<std::size_t>(p + 1)][static_cast<std::size_t>(c)] = v;
+      f[0][static_cast<std::size_t>(c)] += v;
+    }
+  return f;
+}
+
+std::array<std::array<double, 9>, 5> stress_frame(const model::StressComponents& s) {
+  std::vector<double> one(36, 0.0);
+  add_stress(one, s, 1.0);
+  return stress_frame(one, 0.0);
+}
+
+namespace {
+
+/// η_r, N1, N2, Π of a production-mean σ_p, and η_r's parts (σ_xy of each).
+nlohmann::json rheology_json(const std::vector<double>& integral, double strain) {
+  const auto f = stress_frame(integral, strain);
+  Mat3 total;
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j) total(i, j) = f[0][static_cast<std::size_t>(3 * i + j)];
+  const physics::Rheology r = physics::rheology_of(total);
+  return {{"eta_r", r.relative_viscosity},
+          {"N1", r.first_normal_stress},
+          {"N2", r.second_normal_stress},
+          {"particle_pressure", r.particle_pressure},
+          {"eta_r_components",
+           {{"solvent", 1.0}, {"einstein", f[1][1]}, {"hydrodynamic", f[2][1]}, {"contact_normal", f[3][1]},
+            {"contact_tangential", f[4][1]}}},
+          {"particle_stress_mean", f[0]}};
+}
+
+}  // namespace
 
 nlohmann::json segment_time_breakdown(const model::ModelTimes& t, const model::ModelTimes& s, double setup_seconds,
                                       double output_seconds, double wall) {
@@ -63,6 +115,7 @@ nlohmann::json segment_time_breakdown(const model::ModelTimes& t, const model::M
                                 {"assembly", t.assembly - s.assembly},
                                 {"mobility_solve", t.mobility_solve - s.mobility_solve},
                                 {"contacts", t.contacts - s.contacts},
+                                {"stress", t.stress - s.stress},
                                 {"output", output_seconds}};
   double named = 0.0;
   for (const auto& [key, seconds] : parts.items()) named += seconds.get<double>();

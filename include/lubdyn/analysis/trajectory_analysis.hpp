@@ -2,6 +2,7 @@
 // The observables of the paper's §4 from one H5MD trajectory (docs/model.md §8): MSD and D_yy,
 // D_zz; S(q_y); ḡ(r, θ); N_c; Ω_z − Ω∞_z histogram and σ_Ω²; σ_U² and C_yy(τ); mean |ΔU_t|
 // near contact over (h, θ). Whatever the file cannot give stays empty (reported as null).
+#include <array>
 #include <optional>
 #include <string>
 #include <vector>
@@ -58,6 +59,11 @@ struct RunAnalysis {
   LayerOrderSeries layer_order;                           // per-frame layer order, in blocks
   std::vector<double> frame_layer_order;                  // per frame: largest S_k in the window
   std::vector<double> frame_layer_wavelength;             // per frame: the λ of that S_k
+  // η_r, N1, N2, Π (docs/model.md §11) from /observables/stress: the mean over the analysed
+  // frames after frame 0 (an instantaneous value; the others are means over their interval),
+  // and over 4 consecutive blocks of them (the error of a single run).
+  std::optional<std::array<double, 4>> rheology;
+  std::vector<std::array<double, 4>> rheology_blocks;
   std::vector<double> last_positions;                     // the last frame, unwrapped (snapshot)
   double last_strain = 0.0;
   std::optional<Histogram2D> pair_correlation;            // ḡ(r, θ)

@@ -49,6 +49,8 @@ class H5mdReader {
   ContactFrame contacts(std::int64_t k) const;
   /// A scalar /observables/NAME/value series, if present.
   std::optional<std::vector<double>> observable(const std::string& name) const;
+  /// A 3×3 /observables/NAME/value series (frames × 9, row-major), if present.
+  std::optional<std::vector<double>> observable_tensor(const std::string& name) const;
   /// /parameters@config_json (lubdyn files), if present.
   std::optional<std::string> config_json() const;
   /// contact.roughness of that config: nullopt without a config or without the key (a file

@@ -3,6 +3,7 @@
 // integrator state): the start of the run and how far it got, as checkpoint.h5's meta JSON.
 #include <cstdint>
 #include <limits>
+#include <vector>
 
 #include <nlohmann/json.hpp>
 
@@ -31,6 +32,11 @@ struct RunProgress {
   double next_checkpoint = 0.0;
   double wall_before = 0.0;  // wall seconds of earlier segments
   int segments = 1;          // this segment's number
+  // ∫ σ_p dγ by part (4 parts × 9 components, row-major): since the last frame, and over
+  // production (docs/model.md §11); in the checkpoint, so that a resumed run continues them.
+  std::vector<double> stress_since_frame = std::vector<double>(36, 0.0);
+  double strain_since_frame = 0.0;
+  std::vector<double> stress_production = std::vector<double>(36, 0.0);
 };
 
 struct RunCheckpointMeta {

@@ -1,5 +1,6 @@
 #pragma once
 // Trajectory output behind one interface; the H5MD 1.1 writer is the implementation.
+#include <array>
 #include <cstdint>
 #include <memory>
 #include <span>
@@ -19,6 +20,10 @@ struct FrameData {
   std::int64_t gap_floor_uses = 0;  // cumulative
   double sigma2_uy = 0.0;           // variance of U_y over particles
   double sigma2_omega = 0.0;        // variance of Ω_z − Ω∞_z over particles
+  // σ_p (docs/model.md §11) row-major 3×3: the total, then Einstein, hydrodynamic, contact
+  // normal and contact tangential parts; frame 0 the start state's, later frames the mean
+  // over the steps since the previous frame (periodic boxes only).
+  std::array<std::array<double, 9>, 5> stress{};
   // Contact list (written when TrajectoryLayout::contacts): pairs (i, j), spring ξ,
   // relative surface velocity ΔU_t at this frame, gap h.
   std::span<const std::int64_t> contact_pairs;  // 2 per contact

@@ -83,6 +83,7 @@ struct ModelTimes {
   double assembly = 0.0;        // A and the right-hand side (docs/model.md §2–4)
   double mobility_solve = 0.0;  // the solve for the velocities, with its first guess
   double contacts = 0.0;        // step boundaries: kinematics, springs, onsets and losses (§4)
+  double stress = 0.0;          // σ_p at each step's start (§11)
 };
 
 /// Everything of the model's state that is not in the integrator state (checkpoints).
@@ -169,10 +170,12 @@ class SuspensionModel final : public integrators::DynamicsModel {
   const Eigen::VectorXd& disturbance() const { return solution_; }
   /// Full angular velocity Ω∞ + Ω̃ of particle i from the most recent solve.
   Vec3 angular_velocity(int i) const;
-  /// σ_p at (strain, x) from the most recent solve's disturbance velocities (call velocities()
-  /// at that state first), the springs of the registered contacts and the pair geometry the
-  /// assembly uses (gap floor included). Lees–Edwards boxes only (V = L³).
+  /// σ_p at (strain, x) from the most recent solve's disturbance velocities and assembly (call
+  /// velocities() at that state first: the pair geometry, gap floor included, is the
+  /// assembly's), and the springs of the registered contacts. Lees–Edwards boxes only (V = L³).
   StressComponents particle_stress(double strain, const double* x) const;
+  /// σ_p at the start of the current step (begin_step computes it; Lees–Edwards boxes only).
+  const StressComponents& step_stress() const { return step_stress_; }
   /// Smallest gap among neighbour pairs at (strain, x), without a solve.
   double minimum_gap(double strain, const double* x);
   /// Smallest gap among neighbour pairs at the latest state seen — the end of the last step
@@ -235,8 +238,19 @@ class SuspensionModel final : public integrators::DynamicsModel {
   /// (docs/model.md §2–4) and hand it to `sink`: lubrication(blocks, strain forces, h, floored),
   /// normal_force(Hertz force on α), spring_force(friction on α, torque on both). Returns
   /// the gap (≤ −2: coincident, and nothing was handed on).
+  /// What the stress needs of a listed pair, kept by the assembly (particle_stress reads it).
+  struct PairStressTerms {
+    Vec3 normal = Vec3::Zero();
+    double distance = 0.0;
+    double lubrication_gap = 0.0;  // max(h, floor)
+    double log_gap = 0.0;          // ln(1/that)
+    double hertz = 0.0;            // |F_n|, 0 out of contact
+    bool lubricated = false;
+  };
+  /// `record`: where to keep the pair's stress terms (null when another visit keeps them).
   template <class Sink>
-  double visit_pair_terms(std::size_t k, double strain, const double* x, Sink& sink) const;
+  double visit_pair_terms(std::size_t k, double strain, const double* x, Sink& sink,
+                          PairStressTerms* record = nullptr) const;
   /// The full layout's assembly, shared over the threads by runs of A's rows (assemble()).
   void assemble_by_slabs(double strain, const double* x, PairScan& total);
   /// The run [first, last) of A's rows that thread `thread` of a team of `team` takes in the
@@ -291,6 +305,8 @@ class SuspensionModel final : public integrators::DynamicsModel {
   bool contact_index_stale_ = true;
   std::vector<std::vector<std::size_t>> found_by_thread_;  // losses and onsets, per thread
   std::vector<std::pair<double, std::size_t>> smallest_by_thread_;  // end_step: (gap, listed pair)
+  StressComponents step_stress_;
+  mutable std::vector<PairStressTerms> stress_terms_;  // by listed pair, from the last assembly
   double min_gap_ = 0.0;
   std::pair<int, int> min_gap_pair_{-1, -1};
   std::unique_ptr<mobility::MobilitySolver> fallback_solver_;  // CHOLMOD when CG fails

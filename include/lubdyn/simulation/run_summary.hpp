@@ -1,7 +1,9 @@
 #pragma once
 // summary.json of `lubdyn run` (written last: its presence marks a finished run) and the
 // time_breakdown it carries.
+#include <array>
 #include <cstdint>
+#include <vector>
 
 #include <nlohmann/json.hpp>
 
@@ -27,6 +29,13 @@ struct RunSummaryInputs {
 };
 
 nlohmann::json run_summary(const RunSummaryInputs& in);
+
+/// integral += weight × (the four parts of s), 4 × 9 row-major (io::RunProgress's layout).
+void add_stress(std::vector<double>& integral, const model::StressComponents& s, double weight);
+/// A trajectory frame's stress series (total, then the four parts) from an integral over
+/// `strain` (its mean), or from one state (strain = 0: the integral holds s itself).
+std::array<std::array<double, 9>, 5> stress_frame(const std::vector<double>& integral, double strain);
+std::array<std::array<double, 9>, 5> stress_frame(const model::StressComponents& s);
 
 /// Where this process's wall seconds went (not earlier segments of a resumed run): setup
 /// (placement or the checkpoint read, and what the model did meanwhile), the model's parts
