@@ -37,7 +37,7 @@ gtest_discover_tests(lubdyn_unit_tests
 # The trajectory opens in h5py and MDAnalysis (Debian's /usr/bin/python3 packages).
 add_test(NAME h5md_readers
   COMMAND bash -c "set -e; d=$(mktemp -d); \
-printf '%s' '{\"particles\": {\"count\": 30, \"box_length\": 8.0}, \"contact\": {\"roughness\": 0.002, \"friction\": 0.5}, \"run\": {\"strain\": 0.02, \"sample_interval\": 0.005}, \"output\": {\"dir\": \"'$d/out'\"}}' > $d/c.json; \
+printf '%s' '{\"particles\": {\"count\": 30, \"box_length\": 8.0}, \"contact\": {\"roughness\": 0.002, \"friction\": 0.5}, \"run\": {\"strain\": 0.032, \"sample_interval\": 0.008}, \"output\": {\"dir\": \"'$d/out'\"}}' > $d/c.json; \
 $<TARGET_FILE:lubdyn> run --quiet $d/c.json; \
 /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_h5md_readers.py $d/out/trajectory.h5 30 5; rm -rf $d")
 set_tests_properties(h5md_readers PROPERTIES ENVIRONMENT "OMP_THREAD_LIMIT=1;OPENBLAS_NUM_THREADS=1")

@@ -17,9 +17,10 @@ std::string format(double v) {
 }  // namespace
 
 const std::vector<StepRule>& ab4_step_rules() {
-  // The paper's steps (Zhang, Kopelevich & Butler 2024, §2.3), validated there by the
-  // convergence of D_yy: 2e-4 for ε < 0.02, 5e-4 for ε = 0.02.
-  static const std::vector<StepRule> rules = {{0.002, 2e-4}, {0.02, 5e-4}};
+  // The largest steps whose N_c, σ_U², σ_Ω² and D_yy match those at the paper's steps
+  // (2e-4, 5e-4) within one seed's error at φ = 0.45, μ = 0 to 1:
+  // validation/paper/timestep/README.md. 4× and 2× the paper's.
+  static const std::vector<StepRule> rules = {{0.002, 8e-4}, {0.02, 1e-3}};
   return rules;
 }
 
