@@ -1,6 +1,8 @@
 add_executable(lubdyn_unit_tests
   test_lubrication.cpp
   test_polydisperse_lubrication.cpp
+  test_polydisperse_model.cpp
+  test_bidisperse_run.cpp
   test_stress.cpp
   test_pair_identities.cpp
   test_lees_edwards.cpp

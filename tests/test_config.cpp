@@ -7,6 +7,9 @@
 
 #include "lubdyn/io/config_defaults.hpp"
 #include "lubdyn/io/config_reader.hpp"
+#include <cmath>
+#include <numbers>
+
 #include "lubdyn/io/run_config.hpp"
 
 namespace lubdyn {
@@ -254,6 +257,47 @@ TEST(Config, MissingRequiredKeyAndBothCountAndFraction) {
   json d = valid_run();
   d["particles"]["count"] = 100;
   EXPECT_NE(first_error(d).find("either volume_fraction or count"), std::string::npos);
+}
+
+// particles.radii: the distribution's own keys, nested paths in the messages, and N and φ
+// from the radii (bidisperse 1 : 1.4, half the volume large: N_small = round(φL³/2 / v₁),
+// N_large = round(φL³/2 / (1.4³ v₁)), v₁ = 4π/3).
+TEST(Config, RadiiAreReadAndChecked) {
+  json c = valid_run();
+  c["particles"]["radii"] = {{"distribution", "bidisperse"}, {"ratio", 1.4}, {"large_volume_share", 0.5}};
+  const io::RunConfig r = io::parse_run_config(c, "cfg.json");
+  const double solid = 0.3 * 12.0 * 12.0 * 12.0, v1 = 4.0 * std::numbers::pi / 3.0;
+  const long small = std::lround(0.5 * solid / v1), large = std::lround(0.5 * solid / (v1 * 1.4 * 1.4 * 1.4));
+  EXPECT_EQ(r.particles.count, small + large);
+  ASSERT_EQ(r.particles.radii.size(), static_cast<std::size_t>(small + large));
+  EXPECT_EQ(r.particles.radii.front(), 1.4);  // largest first
+  EXPECT_NEAR(r.particles.volume_fraction, 0.3, 0.01);
+  EXPECT_EQ(r.resolved["particles"]["radii"]["ratio"], 1.4);
+  const auto error_with = [&](const json& radii) {
+    json d = valid_run();
+    d["particles"]["radii"] = radii;
+    return first_error(d);
+  };
+  EXPECT_EQ(error_with({{"distribution", "bidisperse"}, {"ratoi", 1.4}}).rfind("cfg.json: particles.radii.ratoi: unknown key", 0), 0u)
+      << error_with({{"distribution", "bidisperse"}, {"ratoi", 1.4}});
+  EXPECT_NE(error_with({{"distribution", "bidisperse"}, {"polydispersity", 0.1}}).find("particles.radii.polydispersity"),
+            std::string::npos);
+  EXPECT_NE(error_with({{"distribution", "uniform"}, {"polydispersity", 0.6}}).find("particles.radii.polydispersity"),
+            std::string::npos);
+  EXPECT_NE(error_with({{"distribution", "lognormal"}}).find("particles.radii.polydispersity: missing"), std::string::npos)
+      << error_with({{"distribution", "lognormal"}});
+  EXPECT_NE(error_with({{"distribution", "cubic"}}).find("particles.radii.distribution"), std::string::npos);
+  EXPECT_NE(error_with(json::array({1, 2})).find("particles.radii: must be an object"), std::string::npos);
+  EXPECT_NE(error_with({{"distribution", "bidisperse"}, {"ratio", 4.0}}).find("particles.box_length"), std::string::npos)
+      << "a box of 12 cannot hold the list range of radius 4";
+  json d = valid_run();
+  d["particles"].erase("volume_fraction");
+  d["particles"]["count"] = 50;
+  d["particles"]["radii"] = {{"distribution", "lognormal"}, {"polydispersity", 0.1}};
+  EXPECT_NE(first_error(d).find("not particles.count"), std::string::npos) << first_error(d);
+  json e = valid_run();
+  e["particles"]["radii"] = {{"distribution", "monodisperse"}};
+  EXPECT_TRUE(io::parse_run_config(e, "cfg.json").particles.radii.empty());
 }
 
 TEST(Config, MissingAndMalformedFiles) {

@@ -81,10 +81,10 @@ TEST(Contact, SurfaceVelocityOfUnequalSpheresIsThatOfTheContactPoints) {
     const Vec3 got = physics::relative_surface_velocity(n, d, ua, ub, wa, wb, s, a, b);
     EXPECT_LT((got - expected).norm(), 1e-13 * (1.0 + expected.norm())) << "trial " << trial;
   }
-  // Unit radii: the equal-sphere form, bit for bit.
+  // Unit radii (the defaults): the equal-sphere form (2.9), −(Ω_α + Ω_β) × n, bit for bit.
   const Vec3 n(0.6, 0.8, 0.0), d = 2.01 * n, u(0.1, -0.2, 0.3), w(0.4, 0.5, -0.6);
-  EXPECT_EQ(physics::relative_surface_velocity(n, d, u, -u, w, 2.0 * w, -1.0, 1.0, 1.0),
-            physics::relative_surface_velocity(n, d, u, -u, w, 2.0 * w, -1.0));
+  const Vec3 relative = -u - u + Vec3(-d.y(), 0.0, 0.0) - (w + 2.0 * w).cross(n);
+  EXPECT_EQ(physics::relative_surface_velocity(n, d, u, -u, w, 2.0 * w, -1.0), relative - n.dot(relative) * n);
 }
 
 TEST(Contact, SpringGrowsStaticallyBelowCap) {

@@ -63,5 +63,29 @@ TEST(InitialState, CsvErrorsNameFileAndLine) {
   EXPECT_THROW(simulation::read_positions_csv((dir / "short.csv").string()), std::runtime_error);
 }
 
+// The fourth column r: the radii, every row alike and positive.
+TEST(InitialState, CsvRadiusColumn) {
+  const auto dir = testing::scratch_directory("csv_r");
+  testing::write_text(dir / "r.csv", "x,y,z,r\n1,2,3,1.4\n4,5,6,1\n");
+  const auto state = simulation::read_initial_state_csv((dir / "r.csv").string());
+  EXPECT_EQ(state.positions, (std::vector<double>{1, 2, 3, 4, 5, 6}));
+  EXPECT_EQ(state.radii, (std::vector<double>{1.4, 1.0}));
+  testing::write_text(dir / "xyz.csv", "1,2,3\n4,5,6\n");
+  EXPECT_TRUE(simulation::read_initial_state_csv((dir / "xyz.csv").string()).radii.empty());
+  const auto message = [&](const char* name, const char* text) {
+    testing::write_text(dir / name, text);
+    try {
+      simulation::read_initial_state_csv((dir / name).string());
+    } catch (const std::runtime_error& e) {
+      return std::string(e.what());
+    }
+    return std::string();
+  };
+  EXPECT_NE(message("mixed.csv", "1,2,3,1.4\n4,5,6\n").find("mixed.csv:2: 3 columns where the first row has 4"),
+            std::string::npos);
+  EXPECT_NE(message("zero.csv", "1,2,3,0\n4,5,6,1\n").find("zero.csv:1: radius r must be positive"), std::string::npos);
+  EXPECT_NE(message("five.csv", "1,2,3,1,9\n4,5,6,1,9\n").find("more than 4 columns"), std::string::npos);
+}
+
 }  // namespace
 }  // namespace lubdyn

@@ -126,8 +126,9 @@ TEST(PolydisperseLubrication, StressletIdentities) {
       for (int k = 0; k < 12; ++k) u(k) = g(rng);
       const double scale = (1.0 + u.norm()) * E.norm() / xi;
       const Mat3 s = physics::lubrication_stresslet(n, xi, radii, E, u);
-      if (lambda == 1.0)
+      if (lambda == 1.0) {
         EXPECT_LT((s - physics::lubrication_stresslet(n, xi, E, u)).norm(), 1e-13 * scale) << "ξ " << xi;
+      }
       const Mat3 velocity_part = physics::lubrication_stresslet(n, xi, radii, Mat3::Zero(), u);
       EXPECT_NEAR((velocity_part.array() * E2.array()).sum(),
                   -u.dot(physics::lubrication_strain_forces(n, xi, radii, E2)), 1e-12 * scale * E2.norm())

@@ -127,6 +127,37 @@ void add_rheology(nlohmann::json& out, const std::vector<RunAnalysis>& runs) {
   }
 }
 
+/// The `species` object (docs/model.md §12): per species, its D_yy and D_zz over the runs (or
+/// one run's blocks), as for all particles; null when the runs have no species.
+nlohmann::json species_summary(const std::vector<RunAnalysis>& runs) {
+  if (runs.front().species.empty()) return nullptr;
+  nlohmann::json out = nlohmann::json::object();
+  for (const auto& first : runs.front().species) {
+    std::vector<double> dyy, dzz;
+    const SpeciesDiffusion* only = nullptr;
+    for (const auto& r : runs)
+      for (const auto& d : r.species)
+        if (d.species == first.species) {
+          dyy.push_back(d.fit_y.diffusivity);
+          dzz.push_back(d.fit_z.diffusivity);
+          only = &d;
+        }
+    if (dyy.size() != runs.size()) continue;  // not in every run: no mean over the runs
+    auto yy = mean_and_standard_error(dyy), zz = mean_and_standard_error(dzz);
+    if (runs.size() == 1 && !only->block_d_yy.empty()) {
+      yy.stderr_ = mean_and_standard_error(only->block_d_yy).stderr_;
+      zz.stderr_ = mean_and_standard_error(only->block_d_zz).stderr_;
+    }
+    out[std::to_string(first.species)] = {{"count", first.count},
+                                          {"mean_radius", first.mean_radius},
+                                          {"D_yy", yy.mean},
+                                          {"D_yy_stderr", value_or_null(yy.stderr_)},
+                                          {"D_zz", zz.mean},
+                                          {"D_zz_stderr", value_or_null(zz.stderr_)}};
+  }
+  return out;
+}
+
 }  // namespace
 
 nlohmann::json combine_runs(const std::vector<RunAnalysis>& runs) {
@@ -190,6 +221,7 @@ nlohmann::json combine_runs(const std::vector<RunAnalysis>& runs) {
           {"N_c", mean_of(runs, &RunAnalysis::contacts_per_particle)},
           {"sigma2_Omega", mean_of(runs, &RunAnalysis::sigma2_omega)},
           {"sigma2_Uy", mean_of(runs, &RunAnalysis::sigma2_uy)},
+          {"species", species_summary(runs)},
           {"runs", per_run},
           {"method",
            {{"msd", "over particles and every frame as time origin, lags up to half the trajectory"},
@@ -204,6 +236,8 @@ nlohmann::json combine_runs(const std::vector<RunAnalysis>& runs) {
                             "every frame in layer_order.csv"},
             {"g", "g(r, theta): theta about the y axis, both orientations of each pair, normalised by "
                   "frames N rho V_bin"},
+            {"radii", "S(q_y) and g(r, theta) count sphere centres, each sphere once whatever its radius; "
+                      "species: D_yy and D_zz from the MSD over that species' spheres alone"},
             {"rheology", "eta_r = 1 + sigma_p,xy, N1, N2, Pi = -tr(sigma_p)/3 from /observables/stress, the mean "
                          "over the analysed frames after frame 0; stderr over runs, or over 4 blocks of one run"}}}};
   add_rheology(combined, runs);

@@ -199,17 +199,47 @@ RunAnalysis analyze_trajectory(const io::H5mdReader& reader, const AnalysisOptio
   r.fit_y = fit_diffusivity(r.msd_y);
   r.fit_z = fit_diffusivity(r.msd_z);
   // Four consecutive blocks: the error estimate when only one run is given.
-  const std::size_t block = static_cast<std::size_t>(r.frames / 4);
-  if (block >= 16) {
-    for (int b = 0; b < 4; ++b) {
+  const auto block_fits = [&](const CoordinateSeries& y, const CoordinateSeries& z, std::vector<double>& dyy,
+                              std::vector<double>& dzz) {
+    const std::size_t block = static_cast<std::size_t>(r.frames / 4);
+    if (block < 16) return;
+    const auto m = static_cast<std::size_t>(y.particles);
+    for (std::size_t b = 0; b < 4; ++b) {
       auto slice = [&](const CoordinateSeries& full) {
-        CoordinateSeries part{n, {}};
-        part.values.assign(full.values.begin() + static_cast<std::ptrdiff_t>(b * block * n),
-                           full.values.begin() + static_cast<std::ptrdiff_t>((b + 1) * block * n));
+        CoordinateSeries part{y.particles, {}};
+        part.values.assign(full.values.begin() + static_cast<std::ptrdiff_t>(b * block * m),
+                           full.values.begin() + static_cast<std::ptrdiff_t>((b + 1) * block * m));
         return part;
       };
-      r.block_d_yy.push_back(fit_diffusivity(mean_squared_displacement(slice(ys), r.frame_spacing)).diffusivity);
-      r.block_d_zz.push_back(fit_diffusivity(mean_squared_displacement(slice(zs), r.frame_spacing)).diffusivity);
+      dyy.push_back(fit_diffusivity(mean_squared_displacement(slice(y), r.frame_spacing)).diffusivity);
+      dzz.push_back(fit_diffusivity(mean_squared_displacement(slice(z), r.frame_spacing)).diffusivity);
+    }
+  };
+  block_fits(ys, zs, r.block_d_yy, r.block_d_zz);
+  // Per species: the same over each species' particles (their own mean over particles).
+  const auto& species = reader.species();
+  if (!species.empty()) {
+    const int kinds = *std::max_element(species.begin(), species.end()) + 1;
+    for (int s = 0; s < kinds; ++s) {
+      std::vector<int> members;
+      for (int i = 0; i < n; ++i)
+        if (species[static_cast<std::size_t>(i)] == s) members.push_back(i);
+      if (members.empty()) continue;
+      SpeciesDiffusion d;
+      d.species = s;
+      d.count = static_cast<int>(members.size());
+      for (int i : members) d.mean_radius += reader.radii().empty() ? 1.0 : reader.radii()[static_cast<std::size_t>(i)];
+      d.mean_radius /= d.count;
+      CoordinateSeries sy{d.count, {}}, sz{d.count, {}};
+      for (std::int64_t f = 0; f < r.frames; ++f)
+        for (int i : members) {
+          sy.values.push_back(ys.values[static_cast<std::size_t>(f * n + i)]);
+          sz.values.push_back(zs.values[static_cast<std::size_t>(f * n + i)]);
+        }
+      d.fit_y = fit_diffusivity(mean_squared_displacement(sy, r.frame_spacing));
+      d.fit_z = fit_diffusivity(mean_squared_displacement(sz, r.frame_spacing));
+      block_fits(sy, sz, d.block_d_yy, d.block_d_zz);
+      r.species.push_back(std::move(d));
     }
   }
 

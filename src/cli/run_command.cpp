@@ -5,6 +5,7 @@
 #include "lubdyn/io/run_config.hpp"
 #include "lubdyn/mobility/threading.hpp"
 #include "lubdyn/simulation/initial_state.hpp"
+#include "lubdyn/simulation/particle_radii.hpp"
 #include "lubdyn/simulation/run_driver.hpp"
 
 namespace lubdyn::cli {
@@ -16,8 +17,10 @@ int run_command(const RunArguments& args) {
     int count = config.particles.count;
     double fraction = config.particles.volume_fraction;
     if (!config.particles.initial_state.empty()) {  // N and φ follow from the file: read it too
-      count = static_cast<int>(simulation::read_positions_csv(config.particles.initial_state).size() / 3);
-      fraction = io::volume_fraction_for(count, config.particles.box_length);
+      const auto state = simulation::read_initial_state_csv(config.particles.initial_state);
+      count = static_cast<int>(state.positions.size() / 3);
+      fraction = state.radii.empty() ? io::volume_fraction_for(count, config.particles.box_length)
+                                     : simulation::volume_fraction_of(state.radii, config.particles.box_length);
     }
     std::printf("%s: config OK (N = %d, phi = %.4f)\n", args.config.c_str(), count, fraction);
     return 0;

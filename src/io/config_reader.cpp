@@ -211,6 +211,25 @@ std::vector<double> ConfigReader::number_list(const std::string& section, const 
   return x;
 }
 
+const nlohmann::json* ConfigReader::object(const std::string& section, const std::string& key) {
+  const nlohmann::json* v = lookup(section, key);
+  if (v && !v->is_object()) {
+    error(path(section, key), "must be an object, got " + type_name(*v));
+    return nullptr;
+  }
+  return v;
+}
+
+void ConfigReader::merge_nested(ConfigReader& nested, const std::string& section, const std::string& key) {
+  try {
+    nested.finish();
+  } catch (const ConfigError& e) {
+    errors_.insert(errors_.end(), e.lines().begin(), e.lines().end());
+  }
+  const std::string name = path(section, key);
+  resolved_[section][key] = nested.resolved().contains(name) ? nested.resolved().at(name) : nlohmann::json::object();
+}
+
 void ConfigReader::reject_if_present(const std::string& section, const std::string& key,
                                      const std::string& reason) {
   known_keys_.insert(path(section, key));

@@ -64,6 +64,12 @@ H5mdReader::H5mdReader(const std::string& path) : path_(path) {
   has_velocity_ = hdf5::exists(file, "/particles/all/velocity/value");
   has_angular_ = hdf5::exists(file, "/particles/all/angular_velocity/value");
   has_contacts_ = hdf5::exists(file, "/contacts/first/value") && hdf5::exists(file, "/contacts/pair");
+  // Fixed in time (docs/model.md §12); a file of another size is not this file's.
+  if (hdf5::exists(file, "/particles/all/radius")) radii_ = hdf5::read_dataset<double>(file, "/particles/all/radius");
+  if (hdf5::exists(file, "/particles/all/species")) species_ = hdf5::read_dataset<int>(file, "/particles/all/species");
+  if ((!radii_.empty() && radii_.size() != static_cast<std::size_t>(particles_)) ||
+      (!species_.empty() && species_.size() != static_cast<std::size_t>(particles_)))
+    throw fail("/particles/all/radius or species does not have one entry per particle");
 }
 
 H5mdReader::~H5mdReader() {

@@ -207,6 +207,11 @@ class H5mdWriter final : public TrajectoryWriter {
       if (periodic()) edges_ = TimeSeries(Create{}, box, "edges", H5T_NATIVE_DOUBLE, {3, 3});
     }
     position_ = TimeSeries(Create{}, all, "position", H5T_NATIVE_DOUBLE, {n, 3});
+    // H5MD's time-independent elements: the radii (docs/model.md §12) and, for two sizes, the
+    // species (0 small, 1 large).
+    hdf5::write_dataset<double>(all, "radius",
+                                layout_.radii.empty() ? std::vector<double>(n, 1.0) : layout_.radii, {n});
+    if (!layout_.species.empty()) hdf5::write_dataset<int>(all, "species", layout_.species, {n});
     if (layout_.velocities) {
       velocity_ = TimeSeries(Create{}, all, "velocity", H5T_NATIVE_DOUBLE, {n, 3});
       angular_velocity_ = TimeSeries(Create{}, all, "angular_velocity", H5T_NATIVE_DOUBLE, {n, 3});

@@ -162,6 +162,59 @@ void read_common(ConfigReader& r, CommonConfig& c, const std::string& default_ou
   c.output.contacts = r.boolean("output", "contacts", false);
 }
 
+/// particles.radii (docs/model.md §12): the distribution and its parameters; for random
+/// placement the radii themselves, which then set N and φ (φ as given, to rounding of N).
+void read_radii(ConfigReader& r, RunConfig& c) {
+  auto& p = c.particles;
+  const nlohmann::json* given = r.object("particles", "radii");
+  const nlohmann::json wrapped = {{"particles.radii", given ? *given : nlohmann::json::object()}};
+  const std::string section = "particles.radii";
+  ConfigReader sub(r.file(), wrapped);
+  sub.declare_section(section);
+  const std::string kind =
+      sub.choice(section, "distribution", "monodisperse", {"monodisperse", "bidisperse", "lognormal", "uniform"});
+  auto& spec = p.radii_spec;
+  if (kind == "bidisperse") {
+    spec.distribution = simulation::RadiiDistribution::bidisperse;
+    spec.ratio = sub.number(section, "ratio", 1.4, Range::positive());
+    spec.large_volume_share = sub.number(section, "large_volume_share", 0.5, Range::closed(0.0, 1.0));
+    sub.reject_if_present(section, "polydispersity", "only for \"lognormal\" and \"uniform\"");
+  } else if (kind == "lognormal" || kind == "uniform") {
+    spec.distribution = kind == "lognormal" ? simulation::RadiiDistribution::lognormal
+                                            : simulation::RadiiDistribution::uniform;
+    const Range range = kind == "uniform" ? Range{0.0, 1.0 / std::sqrt(3.0), true, false} : Range::non_negative();
+    spec.polydispersity = sub.number(section, "polydispersity", std::nullopt, range);
+    sub.reject_if_present(section, "ratio", "only for \"bidisperse\"");
+    sub.reject_if_present(section, "large_volume_share", "only for \"bidisperse\"");
+  } else {
+    for (const char* key : {"ratio", "large_volume_share", "polydispersity"})
+      sub.reject_if_present(section, key, "not used with \"monodisperse\"");
+  }
+  r.merge_nested(sub, "particles", "radii");
+  if (spec.distribution == simulation::RadiiDistribution::monodisperse) return;
+  if (!p.initial_state.empty()) {
+    r.error("particles.radii", "not used with particles.initial_state: give the radii as its fourth column r");
+    return;
+  }
+  if (r.has("particles", "count")) {
+    r.error("particles.radii", "give particles.volume_fraction, not particles.count: N follows from the radii");
+    return;
+  }
+  if (!(p.volume_fraction > 0.0)) return;  // already reported
+  try {
+    p.radii = simulation::radii_for_volume_fraction(spec, p.volume_fraction, p.box_length, p.seed);
+  } catch (const std::invalid_argument& e) {
+    r.error("particles.radii", e.what());
+    return;
+  }
+  p.count = static_cast<int>(p.radii.size());
+  p.volume_fraction = simulation::volume_fraction_of(p.radii, p.box_length);
+  if (p.count > 1000000) r.error("particles.radii", "gives more than 10⁶ particles");
+  if (!(p.volume_fraction < 0.64))
+    r.error("particles.radii", "gives volume fraction " + std::to_string(p.volume_fraction) +
+                                   ", above random close packing (0.64)");
+}
+
 }  // namespace
 
 int particle_count_for(double volume_fraction, double box_length) {
@@ -213,9 +266,13 @@ RunConfig parse_run_config(const nlohmann::json& root, const std::string& file) 
       r.error("particles.volume_fraction", "gives fewer than 2 particles in this box");
     if (p.count > 1000000) r.error("particles.volume_fraction", "gives more than 10⁶ particles");
   }
-  const double list_cutoff = 2.0 + c.model.lubrication_cutoff + c.model.neighbour_skin;
+  read_radii(r, c);
+  // The neighbour list reaches a_max (2 + h_c) + skin (suspension_model.cpp); an initial
+  // state's radii are checked when it is read (run_driver.cpp).
+  const double largest = p.radii.empty() ? 1.0 : p.radii.front();
+  const double list_cutoff = largest * (2.0 + c.model.lubrication_cutoff) + c.model.neighbour_skin;
   if (!(p.box_length > 2.0 * list_cutoff))
-    r.error("particles.box_length", "must exceed 2 × (2 + lubrication.cutoff + neighbour_list.skin) = " +
+    r.error("particles.box_length", "must exceed 2 × (a_max (2 + lubrication.cutoff) + neighbour_list.skin) = " +
                                         std::to_string(2.0 * list_cutoff) + " for a unique minimum image");
 
   auto& run = c.run;

@@ -44,9 +44,12 @@ void add_row_major(double* stored, const Mat6& values) { Eigen::Map<RowMajorMat6
 
 Mat6 read_row_major(const double* stored) { return Eigen::Map<const RowMajorMat6>(stored); }
 
-void put_drag(double* stored) {
+/// The Stokes drag of a sphere of radius a: a I for translation, (4/3)a³ I for rotation
+/// (docs/model.md §2 and §12; a = 1 gives exactly 1 and 4/3).
+void put_drag(double* stored, double radius) {
   std::fill(stored, stored + 36, 0.0);
-  for (int c = 0; c < 6; ++c) stored[7 * c] = (c < 3) ? 1.0 : 4.0 / 3.0;
+  const double translation = radius, rotation = 4.0 / 3.0 * (radius * radius * radius);
+  for (int c = 0; c < 6; ++c) stored[7 * c] = (c < 3) ? translation : rotation;
 }
 
 }  // namespace
@@ -59,6 +62,9 @@ void ResistanceMatrix::set_pattern(int particles, std::span<const geometry::Neig
   if (!order.empty() && order.size() != n)
     throw std::invalid_argument("ResistanceMatrix: the numbering has " + std::to_string(order.size()) +
                                 " entries for " + std::to_string(particles) + " particles");
+  if (!radii_.empty() && radii_.size() != n)
+    throw std::invalid_argument("ResistanceMatrix: " + std::to_string(radii_.size()) + " radii for " +
+                                std::to_string(particles) + " particles");
   order_.resize(n);
   position_.assign(n, -1);
   for (std::size_t s = 0; s < n; ++s) {
@@ -249,7 +255,17 @@ void ResistanceMatrix::reset_to_drag() {
   for (int s = 0; s < particles_; ++s) reset_diagonal_at(s);
 }
 
-void ResistanceMatrix::reset_diagonal_at(int s) { put_drag(block(diagonal_block_[static_cast<std::size_t>(s)])); }
+void ResistanceMatrix::reset_diagonal_at(int s) {
+  const double radius = radii_.empty() ? 1.0 : radii_[static_cast<std::size_t>(order_[static_cast<std::size_t>(s)])];
+  put_drag(block(diagonal_block_[static_cast<std::size_t>(s)]), radius);
+}
+
+void ResistanceMatrix::set_radii(std::span<const double> radii) {
+  if (!radii.empty() && particles_ > 0 && radii.size() != static_cast<std::size_t>(particles_))
+    throw std::invalid_argument("ResistanceMatrix: " + std::to_string(radii.size()) + " radii for " +
+                                std::to_string(particles_) + " particles");
+  radii_.assign(radii.begin(), radii.end());
+}
 
 void ResistanceMatrix::add_diagonal_at(int s, const Mat6& values) {
   add_row_major(block(diagonal_block_[static_cast<std::size_t>(s)]), values);

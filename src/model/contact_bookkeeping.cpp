@@ -82,22 +82,22 @@ void SuspensionModel::update_kinematics(Contact& c, double strain, const double*
   const Vec6 ub = solution_.segment<6>(6 * c.j);
   c.normal = g.normal();
   c.gap = g.gap;
-  c.normal_force = parameters_.contact.hertz_normal_force_magnitude(g.gap);
+  c.normal_force = contact_law(c.i, c.j).hertz_normal_force_magnitude(g.gap);
+  const physics::PairRadii radii = pair_radii(c.i, c.j);
   c.surface_velocity = physics::relative_surface_velocity(
       c.normal, g.separation, ua.head<3>(), ub.head<3>(), shear_.rotation() + ua.tail<3>(),
-      shear_.rotation() + ub.tail<3>(), shear_.rate);
+      shear_.rotation() + ub.tail<3>(), shear_.rate, radii.alpha, radii.beta);
 }
 
 void SuspensionModel::update_spring(Contact& c, const PairGeometry& g, double dstrain) const {
   const physics::SpringUpdate update = physics::update_tangential_spring(
-      parameters_.contact, c.spring, c.surface_velocity, c.normal_force, dstrain, g.normal());
+      contact_law(c.i, c.j), c.spring, c.surface_velocity, c.normal_force, dstrain, g.normal());
   c.spring = update.spring;
   c.regime = update.regime;
 }
 
 void SuspensionModel::end_step(double strain_old, double strain_new, const double* x_new) {
   const double dstrain = strain_new - strain_old;
-  const auto& law = parameters_.contact;
   // The list for the onsets at x_new first (the spring update does not depend on it).
   ensure_neighbour_list(strain_new, x_new);
   const ScopedSeconds timed(times_.contacts);
@@ -109,7 +109,7 @@ void SuspensionModel::end_step(double strain_old, double strain_new, const doubl
     // persisting contacts from the map, as below, then the onsets.
     for (auto it = contacts_.begin(); it != contacts_.end();) {
       const PairGeometry g = pair_geometry(it->second.i, it->second.j, x_new, strain_new);
-      if (!law.in_contact(g.gap)) {
+      if (!contact_law(it->second.i, it->second.j).in_contact(g.gap)) {
         it = contacts_.erase(it);
         ++counters_.contact_losses;
         continue;
@@ -130,7 +130,7 @@ void SuspensionModel::end_step(double strain_old, double strain_new, const doubl
       auto& smallest = smallest_by_thread_[static_cast<std::size_t>(thread)];
       if (g.gap < smallest.first || (g.gap == smallest.first && k < smallest.second)) smallest = {g.gap, k};
       Contact* c = contact_of_pair_[k];
-      const bool touching = law.in_contact(g.gap);
+      const bool touching = contact_law(pairs[k].i, pairs[k].j).in_contact(g.gap);
       if (c && touching)
         update_spring(*c, g, dstrain);
       else if (c || touching)  // lost, or new: the erasures and onsets are told apart below
@@ -194,7 +194,7 @@ int SuspensionModel::register_new_contacts(double strain, const double* x) {
   for (auto& found : found_by_thread_) found.clear();
   for_each_pair_by_rows([&](std::size_t k, int thread) {
     const auto& pr = neighbours_.pairs()[k];
-    if (!contact_of_pair_[k] && parameters_.contact.in_contact(pair_geometry(pr.i, pr.j, x, strain).gap))
+    if (!contact_of_pair_[k] && contact_law(pr.i, pr.j).in_contact(pair_geometry(pr.i, pr.j, x, strain).gap))
       found_by_thread_[static_cast<std::size_t>(thread)].push_back(k);
   });
   std::vector<std::size_t> onsets;

@@ -25,9 +25,10 @@ StressComponents SuspensionModel::particle_stress(double strain, const double* x
 
 StressComponents SuspensionModel::stresslet_sums(double strain, const double* x) const {
   const Mat3& E = strain_rate_;
-  const auto& law = parameters_.contact;
   StressComponents s;
-  s.einstein = particles_ * physics::einstein_stresslet(E);
+  // (10/9)a³ E∞ per sphere (§11–12).
+  if (radii_.empty()) s.einstein = particles_ * physics::einstein_stresslet(E);
+  else s.einstein = radius_cubes_ * physics::einstein_stresslet(E);
   // The stresslet of physics::lubrication_stresslet written as S = a nn + sym(n, v), from the
   // geometry the assembly kept: a few dozen flops a pair, so that the stress at every step
   // stays a small part of it (tests/test_stress.cpp checks it against the solve's power balance).
@@ -36,7 +37,12 @@ StressComponents SuspensionModel::stresslet_sums(double strain, const double* x)
   for (std::size_t k = 0; k < pairs.size() && k < stress_terms_.size(); ++k) {
     const PairStressTerms& t = stress_terms_[k];
     const Vec3& n = t.normal;
-    if (t.lubricated) {
+    if (t.lubricated && !radii_.empty()) {  // unequal spheres: the full stresslet at ξ (§12)
+      Eigen::Matrix<double, 12, 1> u;
+      u << solution_.segment<6>(6 * pairs[k].i), solution_.segment<6>(6 * pairs[k].j);
+      hydrodynamic.noalias() +=
+          physics::lubrication_stresslet(n, t.lubrication_gap, pair_radii(pairs[k].i, pairs[k].j), E, u);
+    } else if (t.lubricated) {
       const Vec3 relative = solution_.segment<3>(6 * pairs[k].i) - solution_.segment<3>(6 * pairs[k].j);  // ΔŨ
       const Vec3 spin = solution_.segment<3>(6 * pairs[k].i + 3) + solution_.segment<3>(6 * pairs[k].j + 3);  // w
       const Vec3 En = E * n;
@@ -54,7 +60,8 @@ StressComponents SuspensionModel::stresslet_sums(double strain, const double* x)
   // depends on its history, and a run restored from a checkpoint must round as the original.
   const auto add_friction = [&](const Contact& c) {
     const PairGeometry g = pair_geometry(c.i, c.j, x, strain);
-    s.contact_tangential += physics::contact_stresslet(g.separation, -law.tangential_stiffness * c.spring);
+    s.contact_tangential +=
+        physics::contact_stresslet(g.separation, -contact_law(c.i, c.j).tangential_stiffness * c.spring);
   };
   const bool index_fresh = !contact_index_stale_ && contact_index_build_ == neighbours_.builds();
   if (index_fresh && all_contacts_indexed() && contact_of_pair_.size() == pairs.size()) {

@@ -39,11 +39,11 @@ struct BothParticles {
     rhs.segment<3>(6 * i) += f;
     rhs.segment<3>(6 * j) -= f;
   }
-  void spring_force(const Vec3& f, const Vec3& torque) {
+  void spring_force(const Vec3& f, const Vec3& torque_alpha, const Vec3& torque_beta) {
     rhs.segment<3>(6 * i) += f;
     rhs.segment<3>(6 * j) -= f;
-    rhs.segment<3>(6 * i + 3) += torque;
-    rhs.segment<3>(6 * j + 3) += torque;
+    rhs.segment<3>(6 * i + 3) += torque_alpha;
+    rhs.segment<3>(6 * j + 3) += torque_beta;
   }
 };
 
@@ -70,23 +70,50 @@ struct OneParticle {
   void normal_force(const Vec3& f) {
     if (alpha) force.head<3>() += f; else force.head<3>() -= f;
   }
-  void spring_force(const Vec3& f, const Vec3& torque) {
+  void spring_force(const Vec3& f, const Vec3& torque_alpha, const Vec3& torque_beta) {
     if (alpha) force.head<3>() += f; else force.head<3>() -= f;
-    force.tail<3>() += torque;
+    force.tail<3>() += alpha ? torque_alpha : torque_beta;
   }
 };
 
 }  // namespace
 
-SuspensionModel::SuspensionModel(geometry::ShearBox box, int particles, ModelParameters parameters)
+namespace {
+
+/// Radii all exactly 1 are the monodisperse model: dropped, so that it takes its own path.
+std::vector<double> unless_all_unit(std::vector<double> radii, int particles) {
+  if (!radii.empty() && radii.size() != static_cast<std::size_t>(particles))
+    throw std::invalid_argument("SuspensionModel: " + std::to_string(radii.size()) + " radii for " +
+                                std::to_string(particles) + " particles");
+  for (double a : radii)
+    if (!(a > 0.0) || !std::isfinite(a)) throw std::invalid_argument("SuspensionModel: a radius is not positive");
+  if (std::all_of(radii.begin(), radii.end(), [](double a) { return a == 1.0; })) radii.clear();
+  return radii;
+}
+
+/// The neighbour list's range: lubrication reaches h = h_c (a_α + a_β)/2, so |r| ≤
+/// (a_α + a_β)(1 + h_c/2) ≤ a_max (2 + h_c); 2 + h_c for equal spheres.
+double list_cutoff(const std::vector<double>& radii, double lubrication_cutoff) {
+  const double largest = radii.empty() ? 1.0 : *std::max_element(radii.begin(), radii.end());
+  return radii.empty() ? 2.0 + lubrication_cutoff : largest * (2.0 + lubrication_cutoff);
+}
+
+}  // namespace
+
+SuspensionModel::SuspensionModel(geometry::ShearBox box, int particles, ModelParameters parameters,
+                                 std::vector<double> radii)
     : box_(box),
       particles_(particles),
       parameters_(parameters),
+      radii_(unless_all_unit(std::move(radii), particles)),
       gap_guard_{parameters.gap_floor},
-      neighbours_(2.0 + parameters.lubrication_cutoff, parameters.neighbour_skin),
+      neighbours_(list_cutoff(radii_, parameters.lubrication_cutoff), parameters.neighbour_skin),
       solver_(mobility::make_mobility_solver(parameters.solver)),
       rhs_(Eigen::VectorXd::Zero(6 * particles)),
-      solution_(Eigen::VectorXd::Zero(6 * particles)) {}
+      solution_(Eigen::VectorXd::Zero(6 * particles)) {
+  for (double a : radii_) radius_cubes_ += a * a * a;
+  resistance_.set_radii(radii_);
+}
 
 Vec3 SuspensionModel::angular_velocity(int i) const {
   return shear_.rotation() + solution_.segment<3>(6 * i + 3);
@@ -124,15 +151,20 @@ void SuspensionModel::set_resistance_pattern() {
 template <class Sink>
 double SuspensionModel::visit_pair_terms(std::size_t k, double strain, const double* x, Sink& sink,
                                          PairStressTerms* record) const {
-  const auto& law = parameters_.contact;
   const int i = neighbours_.pairs()[k].i, j = neighbours_.pairs()[k].j;
   const PairGeometry g = pair_geometry(i, j, x, strain);
   if (record) *record = PairStressTerms{};
-  if (!(g.gap > -2.0)) return g.gap;  // coincident: the caller stops the assembly
-  const bool lubricated = g.gap <= parameters_.lubrication_cutoff, touching = law.in_contact(g.gap);
+  if (!(g.gap > -contact_distance(i, j)))  // coincident: the caller stops the assembly
+    return -std::numeric_limits<double>::infinity();
+  const bool equal = radii_.empty();
+  const physics::PairRadii radii = pair_radii(i, j);
+  const physics::ContactLaw law = contact_law(i, j);
+  // Lubrication in the scaled gap ξ = 2h/(a_α + a_β), which is h for equal spheres (§12).
+  const double xi = equal ? g.gap : radii.scaled_gap(g.gap);
+  const bool lubricated = xi <= parameters_.lubrication_cutoff, touching = law.in_contact(g.gap);
   if (!lubricated && !touching) return g.gap;
   const Vec3 normal = g.normal();
-  if (lubricated) {
+  if (lubricated && equal) {
     const double h = gap_guard_.effective_gap(g.gap);
     const physics::LubricationBlocks blocks = physics::lubrication_resistance(normal, h);
     // ln(1/h) from the block: tr A^αα = X^A + 2Y^A = 1/(4h) + L/3 (docs/model.md §3).
@@ -140,6 +172,12 @@ double SuspensionModel::visit_pair_terms(std::size_t k, double strain, const dou
       *record = {normal, g.distance, h, 3.0 * (blocks.aa.topLeftCorner<3, 3>().trace() - 0.25 / h), 0.0, true};
     sink.lubrication(blocks, physics::lubrication_strain_forces(normal, h, strain_rate_), h,
                      gap_guard_.floored(g.gap));
+  } else if (lubricated) {
+    const double xi_used = gap_guard_.effective_gap(xi);
+    if (record) *record = {normal, g.distance, xi_used, 0.0, 0.0, true};
+    sink.lubrication(physics::lubrication_resistance(normal, xi_used, radii),
+                     physics::lubrication_strain_forces(normal, xi_used, radii, strain_rate_), xi_used,
+                     gap_guard_.floored(xi));
   }
   if (touching) {
     // Hertz (2.6): −k_n(2ε−h)^{3/2} n on α, the opposite on β.
@@ -150,16 +188,18 @@ double SuspensionModel::visit_pair_terms(std::size_t k, double strain, const dou
       record->hertz = law.hertz_normal_force_magnitude(g.gap);
     }
     if (const Contact* c = contact_of_pair_[k]) {
-      // Friction (2.10): +k_t ξ on α, −k_t ξ on β, torque n × k_t ξ on both.
+      // Friction (2.10): +k_t ξ on α, −k_t ξ on β, torque a n × k_t ξ on each (§12; a = 1
+      // for equal spheres, and 1·x = x).
       const Vec3 friction = law.tangential_stiffness * c->spring;
-      sink.spring_force(friction, normal.cross(friction));
+      const Vec3 lever = normal.cross(friction);
+      sink.spring_force(friction, radii.alpha * lever, radii.beta * lever);
     }
   }
   return g.gap;
 }
 
 void SuspensionModel::PairScan::see(std::size_t k, double gap) {
-  if (!(gap > -2.0)) coincident = std::min(coincident, k);
+  if (!(gap > -std::numeric_limits<double>::infinity())) coincident = std::min(coincident, k);
   take_if_smaller(k, gap);
 }
 
@@ -402,8 +442,13 @@ void SuspensionModel::event_functions(double strain, const double* x, double* g)
     }
     const int i = static_cast<int>(key >> 32), j = static_cast<int>(key & 0xffffffffu);
     const double h = pair_geometry(i, j, x, strain).gap;
-    gs[0] = h - contact_gap;
-    if (per_slot == 2) gs[1] = h - parameters_.lubrication_cutoff;
+    if (radii_.empty()) {
+      gs[0] = h - contact_gap;
+      if (per_slot == 2) gs[1] = h - parameters_.lubrication_cutoff;
+    } else {  // h = ε(a_α + a_β) and ξ = h_c (§12)
+      gs[0] = h - contact_law(i, j).contact_gap();
+      if (per_slot == 2) gs[1] = h - 0.5 * contact_distance(i, j) * parameters_.lubrication_cutoff;
+    }
   }
 }
 

@@ -126,12 +126,12 @@ int remove_overlaps(std::vector<double>& positions, const std::vector<double>& r
   throw std::runtime_error("overlap removal did not converge in " + std::to_string(max_sweeps) + " sweeps");
 }
 
-std::vector<double> read_positions_csv(const std::string& path) {
+InitialState read_initial_state_csv(const std::string& path) {
   std::ifstream in(path);
   if (!in) throw std::runtime_error(path + ": cannot open file");
-  std::vector<double> positions;
+  InitialState state;
   std::string line;
-  int line_number = 0;
+  int line_number = 0, columns = 0;  // 3 or 4, fixed by the first data row
   while (std::getline(in, line)) {
     ++line_number;
     if (line.empty() || line[0] == '#') continue;
@@ -141,9 +141,9 @@ std::vector<double> read_positions_csv(const std::string& path) {
     std::stringstream s(line);
     std::string cell;
     int column = 0;
-    double values[3];
+    double values[4];
     while (std::getline(s, cell, ',')) {
-      if (column >= 3) break;
+      if (column >= 4) throw std::runtime_error(path + ":" + std::to_string(line_number) + ": more than 4 columns");
       try {
         std::size_t used = 0;
         values[column] = std::stod(cell, &used);
@@ -154,12 +154,21 @@ std::vector<double> read_positions_csv(const std::string& path) {
       }
       ++column;
     }
-    if (column != 3)
-      throw std::runtime_error(path + ":" + std::to_string(line_number) + ": expected x,y,z");
-    positions.insert(positions.end(), values, values + 3);
+    if (column != 3 && column != 4)
+      throw std::runtime_error(path + ":" + std::to_string(line_number) + ": expected x,y,z or x,y,z,r");
+    if (columns == 0) columns = column;
+    if (column != columns)
+      throw std::runtime_error(path + ":" + std::to_string(line_number) + ": " + std::to_string(column) +
+                               " columns where the first row has " + std::to_string(columns));
+    if (column == 4 && !(values[3] > 0.0))
+      throw std::runtime_error(path + ":" + std::to_string(line_number) + ": radius r must be positive");
+    state.positions.insert(state.positions.end(), values, values + 3);
+    if (column == 4) state.radii.push_back(values[3]);
   }
-  if (positions.size() < 6) throw std::runtime_error(path + ": fewer than 2 particles");
-  return positions;
+  if (state.positions.size() < 6) throw std::runtime_error(path + ": fewer than 2 particles");
+  return state;
 }
+
+std::vector<double> read_positions_csv(const std::string& path) { return read_initial_state_csv(path).positions; }
 
 }  // namespace lubdyn::simulation

@@ -72,4 +72,16 @@ std::vector<int> species_of(const std::vector<double>& radii, const RadiiSpec& s
   return species;
 }
 
+std::vector<int> species_by_size(const std::vector<double>& radii) {
+  if (radii.empty()) return {};
+  const auto [smallest, largest] = std::minmax_element(radii.begin(), radii.end());
+  std::vector<int> species(radii.size());
+  for (std::size_t k = 0; k < radii.size(); ++k) {
+    if (radii[k] != *smallest && radii[k] != *largest) return {};
+    species[k] = radii[k] == *largest ? 1 : 0;
+  }
+  if (*smallest == *largest) return {};
+  return species;
+}
+
 }  // namespace lubdyn::simulation

@@ -17,6 +17,7 @@
 #include "lubdyn/simulation/fault_injection.hpp"
 #include "lubdyn/simulation/initial_state.hpp"
 #include "lubdyn/simulation/integrator_factory.hpp"
+#include "lubdyn/simulation/particle_radii.hpp"
 #include "lubdyn/simulation/progress.hpp"
 #include "lubdyn/simulation/run_summary.hpp"
 #include "lubdyn/simulation/steady_state.hpp"
@@ -86,7 +87,7 @@ class RunDriver {
 
   void build(int particles, const std::vector<double>& positions, double strain) {
     particles_ = particles;
-    model_.emplace(geometry::ShearBox::lees_edwards(config_.particles.box_length), particles, config_.model);
+    model_.emplace(geometry::ShearBox::lees_edwards(config_.particles.box_length), particles, config_.model, radii_);
     state_.emplace(model_->state_size(), context_);
     frame_velocities_.emplace(model_->state_size(), context_);
     std::copy(positions.begin(), positions.end(), state_->data());
@@ -96,6 +97,10 @@ class RunDriver {
     layout_.velocities = config_.output.velocities;
     layout_.contacts = config_.output.contacts;
     layout_.parameters = config_.resolved;
+    layout_.radii = radii_;
+    layout_.species = config_.particles.radii_spec.distribution == RadiiDistribution::bidisperse
+                          ? species_of(radii_, config_.particles.radii_spec)
+                          : species_by_size(radii_);
   }
 
   void prepare_fresh() {
@@ -112,19 +117,30 @@ class RunDriver {
     int particles = config_.particles.count;
     volume_fraction_ = config_.particles.volume_fraction;
     const double box_length = config_.particles.box_length;
+    const auto& law = config_.model.contact;
     if (!config_.particles.initial_state.empty()) {
-      initial = read_positions_csv(config_.particles.initial_state);
+      InitialState read = read_initial_state_csv(config_.particles.initial_state);
+      initial = std::move(read.positions);
+      radii_ = std::move(read.radii);
       particles = static_cast<int>(initial.size() / 3);
-      volume_fraction_ = io::volume_fraction_for(particles, box_length);
+      volume_fraction_ = radii_.empty() ? io::volume_fraction_for(particles, box_length)
+                                        : volume_fraction_of(radii_, box_length);
+      check_box_holds_radii(config_.particles.initial_state);
+    } else if (!config_.particles.radii.empty()) {
+      // particles.radii (docs/model.md §12): largest first, each at 0.8 of its radius at φ ≥ 0.35
+      // (§7), then overlaps pushed apart to the scaled gap ξ = 2(ε − δ) as below.
+      radii_ = config_.particles.radii;
+      placement_radius_ = placement_radius_for(volume_fraction_);
+      initial = random_sequential_placement(radii_, box_length, placement_radius_, config_.particles.seed).positions;
+      if (placement_radius_ < 1.0)
+        overlap_sweeps_ = remove_overlaps(initial, radii_, box_length, 2.0 * (law.roughness - law.delta));
     } else {
       placement_radius_ = placement_radius_for(volume_fraction_);
       initial = random_sequential_placement(particles, box_length, placement_radius_, config_.particles.seed).positions;
       // Radius restored: overlaps pushed apart to the gap at which the Hertz force balances
       // the unit force, 2(ε − δ) (eq. 2.7).
-      if (placement_radius_ < 1.0) {
-        const auto& law = config_.model.contact;
+      if (placement_radius_ < 1.0)
         overlap_sweeps_ = remove_overlaps(initial, box_length, 2.0 * (law.roughness - law.delta));
-      }
     }
     const double start = config_.run.initial_strain;
     build(particles, initial, start);
@@ -148,6 +164,9 @@ class RunDriver {
     if (comparable(m.config) != comparable(config_.resolved))
       throw io::CheckpointError(path("checkpoint.h5") + ": written with a different config (only run.strain "
                                                         "and output.* may change on --resume)");
+    radii_ = m.start.radii;
+    if (!radii_.empty() && radii_.size() != static_cast<std::size_t>(m.start.particles))
+      throw io::CheckpointError(path("checkpoint.h5") + ": radii for another particle count");
     build(m.start.particles, c.positions, m.progress.strain);
     model_->restore(c.model);
     integrator_ = make_integrator(config_.integrator, *model_, *state_, progress_.strain, context_);
@@ -407,7 +426,18 @@ class RunDriver {
   }
 
   io::RunStart run_start() const {
-    return {particles_, start_strain_, volume_fraction_, placement_radius_, overlap_sweeps_, initial_min_gap_};
+    return {particles_, start_strain_, volume_fraction_, placement_radius_, overlap_sweeps_, initial_min_gap_, radii_};
+  }
+
+  /// The minimum image must be unique over the neighbour list's range, a_max (2 + h_c) + skin.
+  void check_box_holds_radii(const std::string& file) const {
+    if (radii_.empty()) return;
+    const double largest = *std::max_element(radii_.begin(), radii_.end());
+    const double reach = largest * (2.0 + config_.model.lubrication_cutoff) + config_.model.neighbour_skin;
+    if (!(config_.particles.box_length > 2.0 * reach))
+      throw std::runtime_error(file + ": the largest radius " + std::to_string(largest) +
+                               " needs particles.box_length > " + std::to_string(2.0 * reach) +
+                               " (2 × (a_max (2 + lubrication.cutoff) + neighbour_list.skin))");
   }
 
   nlohmann::json time_breakdown(double wall) const {
@@ -435,6 +465,7 @@ class RunDriver {
   Progress progress_;
   int particles_ = 0;
   double volume_fraction_ = 0.0, placement_radius_ = 1.0, initial_min_gap_ = 0.0, start_strain_ = 0.0;
+  std::vector<double> radii_;  // by particle (empty: all 1)
   int overlap_sweeps_ = 0;
   double setup_seconds_ = 0.0, output_seconds_ = 0.0;  // time_breakdown
   model::ModelTimes model_times_at_setup_;

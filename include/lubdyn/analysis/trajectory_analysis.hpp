@@ -48,6 +48,15 @@ inline bool in_layer_window(double lambda, double lambda_min, double lambda_max)
   return lambda >= lambda_min - 1e-12 && lambda <= lambda_max + 1e-12;
 }
 
+/// D_yy and D_zz of one species (docs/model.md §12): the MSD over its particles alone.
+struct SpeciesDiffusion {
+  int species = 0;
+  int count = 0;
+  double mean_radius = 0.0;  // 1 when the file has no radii
+  DiffusivityFit fit_y, fit_z;
+  std::vector<double> block_d_yy, block_d_zz;  // as RunAnalysis's
+};
+
 struct RunAnalysis {
   std::string path;
   int particles = 0;
@@ -58,6 +67,7 @@ struct RunAnalysis {
   MsdCurve msd_y, msd_z;
   DiffusivityFit fit_y, fit_z;
   std::vector<double> block_d_yy, block_d_zz;  // D from each quarter of the trajectory
+  std::vector<SpeciesDiffusion> species;       // per species, when the file has /particles/all/species
   std::optional<double> box_length;
   std::vector<double> q, wavelength, structure_factor;  // q_y = 2πk/L, λ = 2π/q
   std::optional<double> s_max, s_max_wavelength;         // peak of S(q_y) over the layer window, its λ

@@ -63,6 +63,14 @@ class ConfigReader {
   /// A list of finite numbers of any length (empty when absent).
   std::vector<double> number_list(const std::string& section, const std::string& key);
 
+  /// The object at section.key (e.g. particles.radii), for a reader of its own (make one on
+  /// {"section.key": object}, then merge_nested): marks the key known; null when absent, and
+  /// an error when it is not an object.
+  const nlohmann::json* object(const std::string& section, const std::string& key);
+  /// Take a nested reader's problems (its unknown keys included) and its resolved values, as
+  /// section.key, into this one.
+  void merge_nested(ConfigReader& nested, const std::string& section, const std::string& key);
+
   /// Record a problem with a key (for checks that involve several keys).
   void error(const std::string& key_path, const std::string& problem);
   /// Mark a key as forbidden in this context (e.g. a CVODE key with kind = "ab4").

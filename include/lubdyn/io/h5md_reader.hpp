@@ -46,6 +46,9 @@ class H5mdReader {
   bool has_angular_velocities() const { return has_angular_; }
   void angular_velocities(std::int64_t k, std::vector<double>& out) const;
   bool has_contacts() const { return has_contacts_; }
+  /// /particles/all/radius and /particles/all/species (N each; empty when the file has none).
+  const std::vector<double>& radii() const { return radii_; }
+  const std::vector<int>& species() const { return species_; }
   ContactFrame contacts(std::int64_t k) const;
   /// A scalar /observables/NAME/value series, if present.
   std::optional<std::vector<double>> observable(const std::string& name) const;
@@ -68,6 +71,8 @@ class H5mdReader {
   std::optional<double> box_length_;
   std::vector<double> frame_strains_;  // from time-dependent edges
   bool has_velocity_ = false, has_angular_ = false, has_contacts_ = false;
+  std::vector<double> radii_;
+  std::vector<int> species_;
 };
 
 }  // namespace lubdyn::io

@@ -9,6 +9,7 @@
 #include <nlohmann/json.hpp>
 
 #include "lubdyn/model/suspension_model.hpp"
+#include "lubdyn/simulation/particle_radii.hpp"
 
 namespace lubdyn::io {
 
@@ -28,7 +29,11 @@ struct ParticlesConfig {
   double volume_fraction = 0.0;  // φ (given or derived from N)
   double box_length = 20.0;
   std::uint64_t seed = 1;
-  std::string initial_state;     // CSV file with x,y,z rows; empty = random placement
+  std::string initial_state;     // CSV file with x,y,z[,r] rows; empty = random placement
+  simulation::RadiiSpec radii_spec;  // particles.radii (docs/model.md §12)
+  /// The radii of random placement, largest first (from radii_spec, φ, L and the seed); empty
+  /// for the monodisperse model and for an initial state (its r column, read with it).
+  std::vector<double> radii;
 };
 
 struct RunPhaseConfig {

@@ -5,6 +5,7 @@
 #include <memory>
 #include <span>
 #include <string>
+#include <vector>
 
 #include <nlohmann/json.hpp>
 
@@ -50,10 +51,13 @@ struct TrajectoryLayout {
   bool velocities = true;
   bool contacts = false;
   nlohmann::json parameters;  // the resolved config, stored under /parameters
+  std::vector<double> radii;  // /particles/all/radius (empty: all 1)
+  std::vector<int> species;   // /particles/all/species (empty: not written)
 };
 
 /// Create (truncate) an H5MD 1.1 file: /h5md, /particles/all/{box, position, velocity,
-/// angular_velocity}, /observables, /parameters (and /contacts when asked for).
+/// angular_velocity, radius, species (when given)}, /observables, /parameters (and /contacts
+/// when asked for). radius and species are fixed in time: plain datasets of N.
 std::unique_ptr<TrajectoryWriter> create_h5md_writer(const std::string& path,
                                                      const TrajectoryLayout& layout);
 

@@ -71,8 +71,11 @@ class ResistanceMatrix {
   std::span<const std::size_t> pairs_with_second_row(int row) const { return beta_pairs_.of(row); }
 
   /// Zero all values and put the Stokes drag on the diagonal: I for translation, (4/3) I for
-  /// rotation (docs/model.md §2, eq. 2.4).
+  /// rotation (docs/model.md §2, eq. 2.4); a I and (4/3)a³ I for spheres of radius a (§12).
   void reset_to_drag();
+  /// The particles' radii for the drag, by particle (empty: all 1, the default). Kept across
+  /// set_pattern; takes effect at the next reset of the diagonal.
+  void set_radii(std::span<const double> radii);
 
   /// Add the blocks of pair `pair_index` (index into the pairs given to set_pattern, whose
   /// particles i < j): aa → (i,i), ab → (i,j) and its transpose → (j,i), bb → (j,j), each
@@ -154,6 +157,7 @@ class ResistanceMatrix {
   std::vector<std::size_t> storage_order_;       // pair indices sorted by (s, t)
   std::vector<int> order_, position_;            // block row → particle, particle → block row
   std::vector<double> pair_gap_;
+  std::vector<double> radii_;  // by particle; empty: all 1
   std::int64_t pattern_version_ = 0;
   // matrix(): the pattern (built on first use) and, for each block in its column order, the
   // index of the stored block it copies and whether it is stored transposed.

@@ -21,6 +21,7 @@
 #include "lubdyn/mobility/resistance_matrix.hpp"
 #include "lubdyn/physics/contact.hpp"
 #include "lubdyn/physics/lubrication.hpp"
+#include "lubdyn/physics/polydisperse_lubrication.hpp"
 
 namespace lubdyn::model {
 
@@ -115,7 +116,10 @@ class NumericalFault : public std::runtime_error {
 
 class SuspensionModel final : public integrators::DynamicsModel {
  public:
-  SuspensionModel(geometry::ShearBox box, int particles, ModelParameters parameters);
+  /// `radii`: one per particle, in units of the reference radius (docs/model.md §12); empty,
+  /// or all exactly 1, is the monodisperse model and takes its code path (the same bits).
+  SuspensionModel(geometry::ShearBox box, int particles, ModelParameters parameters,
+                  std::vector<double> radii = {});
   /// From this many particles the assembly is shared over the threads (when there are
   /// several) and A is numbered by slabs (on any thread count, so that the answer does not
   /// depend on it); below it, A keeps the particles' numbering.
@@ -164,6 +168,8 @@ class SuspensionModel final : public integrators::DynamicsModel {
   void set_contact_spring(int i, int j, const Vec3& spring);
 
   int particles() const { return particles_; }
+  /// Whether the model has radii other than 1 (docs/model.md §12).
+  bool polydisperse() const { return !radii_.empty(); }
   const geometry::ShearBox& box() const { return box_; }
   const ModelParameters& parameters() const { return parameters_; }
   const geometry::NeighbourList& neighbour_list() const { return neighbours_; }
@@ -223,7 +229,22 @@ class SuspensionModel final : public integrators::DynamicsModel {
         Vec3(x[3 * j] - x[3 * i], x[3 * j + 1] - x[3 * i + 1], x[3 * j + 2] - x[3 * i + 2]),
         shear_.image_strain(strain));
     const double distance = d.norm();
-    return {d, distance, distance - 2.0};
+    return {d, distance, distance - contact_distance(i, j)};
+  }
+  /// a_α + a_β: the distance at which the surfaces touch (h = 0).
+  double contact_distance(int i, int j) const {
+    return radii_.empty() ? 2.0 : radii_[static_cast<std::size_t>(i)] + radii_[static_cast<std::size_t>(j)];
+  }
+  /// The pair's radii (both 1 for the monodisperse model).
+  physics::PairRadii pair_radii(int i, int j) const {
+    if (radii_.empty()) return {};
+    return {radii_[static_cast<std::size_t>(i)], radii_[static_cast<std::size_t>(j)]};
+  }
+  /// The contact law of pair (i, j): ContactLaw::for_radii of the pair's radii (§12), or the
+  /// model's law itself for equal spheres.
+  physics::ContactLaw contact_law(int i, int j) const {
+    if (radii_.empty()) return parameters_.contact;
+    return parameters_.contact.for_radii(radii_[static_cast<std::size_t>(i)], radii_[static_cast<std::size_t>(j)]);
   }
   /// Gap, normal, |F_n| and ΔU_t of contact c at (strain, x) from the latest solve.
   void update_kinematics(Contact& c, double strain, const double* x) const;
@@ -251,15 +272,16 @@ class SuspensionModel final : public integrators::DynamicsModel {
     }
   };
   /// Evaluate what pair k = (α, β) adds to A and the right-hand side at (strain, x)
-  /// (docs/model.md §2–4) and hand it to `sink`: lubrication(blocks, strain forces, h, floored),
-  /// normal_force(Hertz force on α), spring_force(friction on α, torque on both). Returns
-  /// the gap (≤ −2: coincident, and nothing was handed on).
+  /// (docs/model.md §2–4, §12) and hand it to `sink`: lubrication(blocks, strain forces, gap
+  /// evaluated at (h, or ξ for unequal spheres), floored), normal_force(Hertz force on α),
+  /// spring_force(friction on α, torque on α, torque on β). Returns the gap (−∞: coincident,
+  /// and nothing was handed on).
   /// What the stress needs of a listed pair, kept by the assembly (particle_stress reads it).
   struct PairStressTerms {
     Vec3 normal = Vec3::Zero();
     double distance = 0.0;
-    double lubrication_gap = 0.0;  // max(h, floor)
-    double log_gap = 0.0;          // ln(1/that)
+    double lubrication_gap = 0.0;  // max(h, floor); of ξ for unequal spheres (§12)
+    double log_gap = 0.0;          // ln(1/that) (equal spheres)
     double hertz = 0.0;            // |F_n|, 0 out of contact
     bool lubricated = false;
   };
@@ -300,6 +322,8 @@ class SuspensionModel final : public integrators::DynamicsModel {
   Mat3 strain_rate_ = shear_.strain_rate();  // E∞ of shear_, once rather than per pair
   int particles_;
   ModelParameters parameters_;
+  std::vector<double> radii_;  // by particle; empty: the monodisperse model
+  double radius_cubes_ = 0.0;  // Σ a³ (the Einstein stress)
   physics::GapGuard gap_guard_;
   geometry::NeighbourList neighbours_;
   mobility::ResistanceMatrix resistance_;

@@ -61,19 +61,12 @@ struct ContactLaw {
 /// ΔU_t = P·[Ũ_β − Ũ_α + (s d_y, 0, 0) − (Ω_α + Ω_β) × n], where d = r_β − r_α is the minimum
 /// image, Ũ the disturbance velocities, Ω the full angular velocities and s = ±1 the sense
 /// of the imposed shear (docs/model.md §13).
+/// For spheres of radii a_α, a_β (docs/model.md §12) the spin term is −(a_α Ω_α + a_β Ω_β) × n;
+/// unit radii give the equal-sphere form exactly (1·x = x).
 inline Vec3 relative_surface_velocity(const Vec3& n, const Vec3& d, const Vec3& disturbance_alpha,
                                       const Vec3& disturbance_beta, const Vec3& omega_alpha,
-                                      const Vec3& omega_beta, double shear_rate = 1.0) {
-  const Vec3 relative = disturbance_beta - disturbance_alpha + Vec3(shear_rate * d.y(), 0.0, 0.0) -
-                        (omega_alpha + omega_beta).cross(n);
-  return relative - n.dot(relative) * n;
-}
-
-/// The same for spheres of radii a_α, a_β (docs/model.md §12): −(a_α Ω_α + a_β Ω_β) × n.
-inline Vec3 relative_surface_velocity(const Vec3& n, const Vec3& d, const Vec3& disturbance_alpha,
-                                      const Vec3& disturbance_beta, const Vec3& omega_alpha,
-                                      const Vec3& omega_beta, double shear_rate, double radius_alpha,
-                                      double radius_beta) {
+                                      const Vec3& omega_beta, double shear_rate = 1.0,
+                                      double radius_alpha = 1.0, double radius_beta = 1.0) {
   const Vec3 relative = disturbance_beta - disturbance_alpha + Vec3(shear_rate * d.y(), 0.0, 0.0) -
                         (radius_alpha * omega_alpha + radius_beta * omega_beta).cross(n);
   return relative - n.dot(relative) * n;

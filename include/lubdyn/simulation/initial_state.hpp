@@ -40,8 +40,16 @@ int remove_overlaps(std::vector<double>& positions, const std::vector<double>& r
 /// random sequential addition jams near φ ≈ 0.38, so lubdyn uses 0.8 from φ = 0.35 up.
 double placement_radius_for(double volume_fraction);
 
-/// Positions from a CSV file: one "x,y,z" row per particle, an optional header row, '#'
-/// comments. Throws std::runtime_error naming the file and line on any problem.
+/// An initial state read from a file: positions (3N) and radii (N; empty: all 1).
+struct InitialState {
+  std::vector<double> positions;
+  std::vector<double> radii;
+};
+/// A CSV file: one "x,y,z" or "x,y,z,r" row per particle (all rows alike; r > 0, in units
+/// of the reference radius), an optional header row, '#' comments. Throws
+/// std::runtime_error naming the file and line on any problem.
+InitialState read_initial_state_csv(const std::string& path);
+/// Its positions alone.
 std::vector<double> read_positions_csv(const std::string& path);
 
 }  // namespace lubdyn::simulation

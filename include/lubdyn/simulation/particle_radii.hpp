@@ -34,4 +34,8 @@ double volume_fraction_of(const std::vector<double>& radii, double box_length);
 /// other distributions).
 std::vector<int> species_of(const std::vector<double>& radii, const RadiiSpec& spec);
 
+/// Species of a set with exactly two distinct radii (an initial state's): 1 for the larger,
+/// 0 for the smaller; empty for one radius or more than two.
+std::vector<int> species_by_size(const std::vector<double>& radii);
+
 }  // namespace lubdyn::simulation
