@@ -5,6 +5,8 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
+#include <numbers>
 #include <random>
 #include <vector>
 
@@ -194,4 +196,57 @@ TEST(PolydisperseModel, PairBlocksAreThoseOfTheUnequalSpherePair) {
   EXPECT_LT((r.lower_pair_block(0) - blocks.ba).norm(), 1e-14 * scale);
   const auto forces = physics::lubrication_strain_forces(n, xi, radii, geometry::ShearSegment{}.strain_rate());
   EXPECT_LT((m.right_hand_side() - forces).norm(), 1e-14 * forces.norm());
+}
+
+namespace {
+double contract(const Mat3& a, const Mat3& b) { return (a.array() * b.array()).sum(); }
+}  // namespace
+
+// The power balance (docs/model.md §11 identity 10) for a bidisperse suspension without
+// contacts: (V/6π) σ_hydro : E∞ = Σ_pairs S_E(E∞):E∞ − xᵀ(D + ΣR)x, with x the direct solve's
+// disturbance velocities, S_E the unequal-sphere stresslet at u = 0 evaluated here with the
+// radii {a_α, a_β} of each pair, and the Einstein part (6π/V)(10/9)Σa³ E∞. The velocity part
+// of the model's stresslets must be minus the transpose of the strain forces its solve used,
+// pair by pair with the right radii (a swap of them there breaks this; renumbering cannot see
+// it). N = 300, so that A is numbered by slabs, as in production runs.
+TEST(PolydisperseModel, StressBalancesThePowerOfTheSolve) {
+  std::vector<double> radii(100, 1.4);
+  radii.insert(radii.end(), 200, 1.0);
+  const int n = static_cast<int>(radii.size());
+  const double l = 18.8;  // φ ≈ 0.30
+  auto x = simulation::random_sequential_placement(radii, l, 1.003, 7).positions;
+  auto params = lubdyn::testing::paper_parameters(1e-3, 0.0);  // contact below h = 0.001 (a + b)
+  params.solver.kind = mobility::SolverKind::cholmod;
+  model::SuspensionModel m(geometry::ShearBox::lees_edwards(l), n, params, radii);
+  const double strain = 2.0;  // a whole strain: the images of the placement
+  m.initialize_contacts(strain, x.data());
+  ASSERT_TRUE(m.contacts().empty());
+  std::vector<double> v(3 * n);
+  m.velocities(strain, x.data(), v.data());
+  const model::StressComponents s = m.particle_stress(strain, x.data());
+  const Mat3 E = geometry::imposed_strain_rate();
+  const double scale = 6.0 * std::numbers::pi / (l * l * l);
+  Eigen::VectorXd rows(6 * n), product(6 * n);
+  m.resistance().to_rows(m.disturbance(), rows);
+  m.resistance().multiply(rows, product);
+  const double dissipated = rows.dot(product);
+  double strain_part = 0.0, cubes = 0.0;
+  int lubricated = 0, unequal = 0;
+  for (double a : radii) cubes += a * a * a;
+  for (const auto& pr : m.neighbour_list().pairs()) {
+    const Vec3 d = m.box().minimum_image(position_of(x.data(), pr.j) - position_of(x.data(), pr.i), strain);
+    const physics::PairRadii pair{radii[pr.i], radii[pr.j]};
+    const double xi = pair.scaled_gap(d.norm() - pair.alpha - pair.beta);
+    if (xi > params.lubrication_cutoff) continue;
+    ++lubricated;
+    unequal += pair.alpha != pair.beta;
+    strain_part += contract(physics::lubrication_stresslet(d.normalized(), std::max(xi, params.gap_floor), pair, E,
+                                                           Eigen::Matrix<double, 12, 1>::Zero()), E);
+  }
+  ASSERT_GT(unequal, 20);
+  ASSERT_GT(lubricated, unequal);
+  const double lhs = contract(s.hydrodynamic, E) / scale, rhs = strain_part - dissipated;
+  EXPECT_NEAR(lhs, rhs, 1e-9 * (std::abs(strain_part) + dissipated)) << lhs << " " << rhs;
+  EXPECT_LT((s.einstein - scale * cubes * (10.0 / 9.0) * E).norm(), 1e-15);
+  EXPECT_EQ(s.contact_normal.norm(), 0.0);
 }

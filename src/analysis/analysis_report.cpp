@@ -289,13 +289,19 @@ std::vector<std::string> write_report(const std::string& dir, const std::vector<
   if (const auto& first = runs.front(); first.box_length && !first.last_positions.empty()) {
     // The first input's last frame folded into the primary cell (Lees–Edwards: an image k
     // boxes up in y is shifted by k γ L in x), for the layer snapshots of the paper's Fig. 4.
+    // Unequal radii go with it as a fourth column r, so that the file is a valid initial_state.
     const double l = *first.box_length;
-    Csv csv(file("snapshot.csv"), "x,y,z");
+    const bool radii = std::any_of(first.radii.begin(), first.radii.end(), [](double a) { return a != 1.0; }) &&
+                       3 * first.radii.size() == first.last_positions.size();
+    Csv csv(file("snapshot.csv"), radii ? "x,y,z,r" : "x,y,z");
     for (std::size_t i = 0; i + 2 < first.last_positions.size(); i += 3) {
       const double images = std::floor(first.last_positions[i + 1] / l);
       const auto fold = [l](double v) { return v - l * std::floor(v / l); };
-      csv.row(fold(first.last_positions[i] - images * first.last_strain * l),
-              fold(first.last_positions[i + 1]), fold(first.last_positions[i + 2]));
+      const double x = fold(first.last_positions[i] - images * first.last_strain * l);
+      if (radii)
+        csv.row(x, fold(first.last_positions[i + 1]), fold(first.last_positions[i + 2]), first.radii[i / 3]);
+      else
+        csv.row(x, fold(first.last_positions[i + 1]), fold(first.last_positions[i + 2]));
     }
     csv.close();
   }

@@ -193,6 +193,7 @@ RunAnalysis analyze_trajectory(const io::H5mdReader& reader, const AnalysisOptio
   }
 
   r.last_positions = x;  // the last frame read (snapshot.csv)
+  r.radii = reader.radii();
   r.last_strain = reader.strain(reader.frames() - 1);
   r.msd_y = mean_squared_displacement(ys, r.frame_spacing);
   r.msd_z = mean_squared_displacement(zs, r.frame_spacing);

@@ -1,5 +1,6 @@
 #include "lubdyn/io/checkpoint.hpp"
 
+#include <cmath>
 #include <csignal>
 #include <cstdio>
 #include <cstdlib>
@@ -24,6 +25,7 @@ void write_file(const std::string& path, const Checkpoint& c) {
   hdf5::write_array_attribute<int>(root, "lubdyn_checkpoint_version", {kFormatVersion});
   hdf5::write_string_attribute(root, "meta_json", c.meta.dump());
   hdf5::write_dataset(file, "positions", c.positions, {});
+  if (!c.radii.empty()) hdf5::write_dataset(file, "radii", c.radii, {});
 
   Handle model(hdf5::create_group(file, "model"));
   const auto& m = c.model;
@@ -108,6 +110,11 @@ Checkpoint read_checkpoint(const std::string& path) {
     Handle root(hdf5::open_group(file, "/"));
     c.meta = nlohmann::json::parse(hdf5::read_string_attribute(root, "meta_json"));
     c.positions = hdf5::read_dataset<double>(file, "positions");
+    if (hdf5::exists(file, "radii")) c.radii = hdf5::read_dataset<double>(file, "radii");
+    for (double a : c.radii)
+      if (!(a > 0.0) || !std::isfinite(a)) throw CheckpointError("a radius is not a positive number");
+    if (!c.radii.empty() && 3 * c.radii.size() != c.positions.size())
+      throw CheckpointError("radii for another particle count than the positions");
     Handle model(hdf5::open_group(file, "model"));
     std::vector<hsize_t> shape;
     const auto pairs = hdf5::read_dataset<std::int64_t>(model, "contact_pairs", &shape);

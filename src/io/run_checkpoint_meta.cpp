@@ -24,7 +24,7 @@ nlohmann::json checkpoint_meta_json(const RunCheckpointMeta& m, double segment_w
       {"stress_since_frame", p.stress_since_frame},
       {"strain_since_frame", p.strain_since_frame},
       {"stress_production", p.stress_production}};
-  nlohmann::json meta = {{"lubdyn_version", version},
+  return {{"lubdyn_version", version},
           {"config", m.config},
           {"N", m.start.particles},
           {"strain", p.strain},
@@ -35,8 +35,6 @@ nlohmann::json checkpoint_meta_json(const RunCheckpointMeta& m, double segment_w
           {"initial_min_gap", m.start.initial_min_gap},
           {"progress", progress},
           {"steady_state", m.steady_state}};
-  if (!m.start.radii.empty()) meta["radii"] = m.start.radii;  // JSON keeps every bit of a double
-  return meta;
 }
 
 RunCheckpointMeta read_checkpoint_meta(const nlohmann::json& j, const std::string& path) {
@@ -49,7 +47,6 @@ RunCheckpointMeta read_checkpoint_meta(const nlohmann::json& j, const std::strin
     m.start.placement_radius = j.at("placement_radius").get<double>();
     m.start.overlap_removal_sweeps = j.at("overlap_removal_sweeps").get<int>();
     m.start.initial_min_gap = j.at("initial_min_gap").get<double>();
-    if (j.contains("radii")) m.start.radii = j.at("radii").get<std::vector<double>>();
     const auto& p = j.at("progress");
     RunProgress& q = m.progress;
     q.strain = j.at("strain").get<double>();

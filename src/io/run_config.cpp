@@ -1,5 +1,6 @@
 #include "lubdyn/io/run_config.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <numbers>
@@ -176,7 +177,7 @@ void read_radii(ConfigReader& r, RunConfig& c) {
   auto& spec = p.radii_spec;
   if (kind == "bidisperse") {
     spec.distribution = simulation::RadiiDistribution::bidisperse;
-    spec.ratio = sub.number(section, "ratio", 1.4, Range::positive());
+    spec.ratio = sub.number(section, "ratio", 1.4, Range{1.0, std::nullopt, false, true});  // large / small
     spec.large_volume_share = sub.number(section, "large_volume_share", 0.5, Range::closed(0.0, 1.0));
     sub.reject_if_present(section, "polydispersity", "only for \"lognormal\" and \"uniform\"");
   } else if (kind == "lognormal" || kind == "uniform") {
@@ -190,7 +191,7 @@ void read_radii(ConfigReader& r, RunConfig& c) {
     for (const char* key : {"ratio", "large_volume_share", "polydispersity"})
       sub.reject_if_present(section, key, "not used with \"monodisperse\"");
   }
-  r.merge_nested(sub, "particles", "radii");
+  if (given) r.merge_nested(sub, "particles", "radii");  // absent stays absent: older checkpoints still resume
   if (spec.distribution == simulation::RadiiDistribution::monodisperse) return;
   if (!p.initial_state.empty()) {
     r.error("particles.radii", "not used with particles.initial_state: give the radii as its fourth column r");
@@ -269,7 +270,7 @@ RunConfig parse_run_config(const nlohmann::json& root, const std::string& file) 
   read_radii(r, c);
   // The neighbour list reaches a_max (2 + h_c) + skin (suspension_model.cpp); an initial
   // state's radii are checked when it is read (run_driver.cpp).
-  const double largest = p.radii.empty() ? 1.0 : p.radii.front();
+  const double largest = p.radii.empty() ? 1.0 : *std::max_element(p.radii.begin(), p.radii.end());
   const double list_cutoff = largest * (2.0 + c.model.lubrication_cutoff) + c.model.neighbour_skin;
   if (!(p.box_length > 2.0 * list_cutoff))
     r.error("particles.box_length", "must exceed 2 × (a_max (2 + lubrication.cutoff) + neighbour_list.skin) = " +

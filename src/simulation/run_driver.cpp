@@ -164,9 +164,7 @@ class RunDriver {
     if (comparable(m.config) != comparable(config_.resolved))
       throw io::CheckpointError(path("checkpoint.h5") + ": written with a different config (only run.strain "
                                                         "and output.* may change on --resume)");
-    radii_ = m.start.radii;
-    if (!radii_.empty() && radii_.size() != static_cast<std::size_t>(m.start.particles))
-      throw io::CheckpointError(path("checkpoint.h5") + ": radii for another particle count");
+    radii_ = c.radii;
     build(m.start.particles, c.positions, m.progress.strain);
     model_->restore(c.model);
     integrator_ = make_integrator(config_.integrator, *model_, *state_, progress_.strain, context_);
@@ -412,6 +410,7 @@ class RunDriver {
     io::Checkpoint c;
     c.meta = io::checkpoint_meta_json({config_.resolved, run_start(), progress_, detector_->to_json()}, wall, kVersion);
     c.positions.assign(state_->data(), state_->data() + state_->size());
+    c.radii = radii_;
     c.model = model_->snapshot();
     c.integrator = integrator_->snapshot();
     timed_output([&] { io::write_checkpoint(path(name), c); });
@@ -426,7 +425,7 @@ class RunDriver {
   }
 
   io::RunStart run_start() const {
-    return {particles_, start_strain_, volume_fraction_, placement_radius_, overlap_sweeps_, initial_min_gap_, radii_};
+    return {particles_, start_strain_, volume_fraction_, placement_radius_, overlap_sweeps_, initial_min_gap_};
   }
 
   /// The minimum image must be unique over the neighbour list's range, a_max (2 + h_c) + skin.

@@ -85,6 +85,7 @@ struct RunAnalysis {
   std::vector<std::array<double, 4>> frame_rheology;
   std::vector<double> frame_rheology_strain, frame_shear_direction;
   std::vector<double> last_positions;                     // the last frame, unwrapped (snapshot)
+  std::vector<double> radii;                              // /particles/all/radius (empty: none)
   double last_strain = 0.0;
   std::optional<Histogram2D> pair_correlation;            // ḡ(r, θ)
   std::optional<double> contacts_per_particle;

@@ -22,6 +22,7 @@ class CheckpointError : public std::runtime_error {
 struct Checkpoint {
   nlohmann::json meta;             // driver progress, resolved config, version
   std::vector<double> positions;   // the integrator state (3N)
+  std::vector<double> radii;       // by particle (empty: all 1; absent in older checkpoints)
   model::ModelSnapshot model;
   integrators::IntegratorSnapshot integrator;
 };

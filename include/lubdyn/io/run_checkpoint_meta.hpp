@@ -21,7 +21,6 @@ struct RunStart {
   double placement_radius = 1.0;
   int overlap_removal_sweeps = 0;
   double initial_min_gap = 0.0;
-  std::vector<double> radii;  // the particles' radii (empty: all 1)
 };
 
 /// How far the run got.
