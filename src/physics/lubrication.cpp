@@ -3,18 +3,6 @@
 #include <cmath>
 
 namespace lubdyn::physics {
-namespace {
-
-// Matrix of the map u ↦ ε_ijk u_j n_k = u × n (so B = Y^B · cross_right(n), A7).
-Mat3 cross_right(const Vec3& n) {
-  Mat3 m;
-  m << 0.0, n.z(), -n.y(),
-      -n.z(), 0.0, n.x(),
-      n.y(), -n.x(), 0.0;
-  return m;
-}
-
-}  // namespace
 
 LubricationScalars lubrication_scalars(double h) {
   const double x = 1.0 / (4.0 * h);

@@ -25,15 +25,6 @@ RowCoefficients row_coefficients(double l) {
           l * l * (1.0 + 7.0 * l) / (20.0 * p2)};
 }
 
-// u ↦ u × n, as in lubrication.cpp (B = Y^B · cross_right(n), A7).
-Mat3 cross_right(const Vec3& n) {
-  Mat3 m;
-  m << 0.0, n.z(), -n.y(),
-      -n.z(), 0.0, n.x(),
-      n.y(), -n.x(), 0.0;
-  return m;
-}
-
 }  // namespace
 
 PairLubricationScalars lubrication_scalars(double xi, const PairRadii& radii) {

@@ -22,6 +22,15 @@ struct LubricationScalars {
 };
 LubricationScalars lubrication_scalars(double h);
 
+/// Matrix of the map u ↦ ε_ijk u_j n_k = u × n (so B = Y^B · cross_right(n), A7).
+inline Mat3 cross_right(const Vec3& n) {
+  Mat3 m;
+  m << 0.0, n.z(), -n.y(),
+      -n.z(), 0.0, n.x(),
+      n.y(), -n.x(), 0.0;
+  return m;
+}
+
 /// The four 6×6 blocks of the pair resistance R_αβ (A1–A8). ba = abᵀ.
 struct LubricationBlocks {
   Mat6 aa, ab, ba, bb;
