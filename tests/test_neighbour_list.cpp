@@ -42,6 +42,29 @@ TEST(NeighbourList, CellSearchEqualsBruteForceUnderLeesEdwards) {
   }
 }
 
+// With radii each pair is listed within its own range, (a_i + a_j)(1 + h_c/2) + skin for
+// range = a_max (2 + h_c): the brute-force pairs within that distance of each, no more.
+TEST(NeighbourList, RadiiListEachPairWithinItsOwnRange) {
+  const double l = 14.0, hc = 0.5, skin = 0.3, largest = 1.4;
+  const ShearBox box = ShearBox::lees_edwards(l);
+  const auto x = random_points(300, l, 8);
+  std::vector<double> radii(300);
+  for (std::size_t k = 0; k < radii.size(); ++k) radii[k] = k % 3 == 0 ? largest : 1.0;
+  geometry::NeighbourList list(largest * (2.0 + hc), skin);
+  list.set_radii(radii);
+  for (double strain : {0.0, 0.37}) {
+    list.build(box, x, strain);
+    std::vector<NeighbourPair> expected;
+    for (const auto& p : geometry::brute_force_pairs(box, x, strain, list.list_cutoff())) {
+      const Vec3 d = box.minimum_image(position_of(x.data(), p.j) - position_of(x.data(), p.i), strain);
+      if (d.norm() < (radii[p.i] + radii[p.j]) * (1.0 + hc / 2.0) + skin) expected.push_back(p);
+    }
+    ASSERT_FALSE(expected.empty());
+    EXPECT_EQ(list.pairs(), expected) << "strain " << strain;
+    EXPECT_LT(list.pairs().size(), geometry::brute_force_pairs(box, x, strain, list.list_cutoff()).size());
+  }
+}
+
 // Move particles with shear plus random non-affine motion in small steps; whenever the
 // criterion says the list is still valid, every pair closer than `range` must be in it.
 TEST(NeighbourList, VerletCriterionKeepsListComplete) {

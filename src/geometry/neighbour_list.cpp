@@ -130,8 +130,25 @@ bool NeighbourList::needs_rebuild(std::span<const double> positions, double stra
   return 2.0 * std::sqrt(max_a2) + list_cutoff() * std::abs(dstrain) >= skin_;
 }
 
+void NeighbourList::set_radii(std::vector<double> radii) {
+  radii_ = std::move(radii);
+  largest_radius_ = radii_.empty() ? 1.0 : *std::max_element(radii_.begin(), radii_.end());
+}
+
 void NeighbourList::build(const ShearBox& box, std::span<const double> positions, double strain) {
   pairs_ = cell_search_pairs(box, positions, strain, list_cutoff());
+  if (!radii_.empty()) {
+    const auto beyond_own_range = [&](const NeighbourPair& p) {
+      const double own = range_ * (radii_[static_cast<std::size_t>(p.i)] + radii_[static_cast<std::size_t>(p.j)]) /
+                             (2.0 * largest_radius_) + skin_;
+      const Vec3 d = box.minimum_image(Vec3(positions[3 * p.j] - positions[3 * p.i],
+                                            positions[3 * p.j + 1] - positions[3 * p.i + 1],
+                                            positions[3 * p.j + 2] - positions[3 * p.i + 2]),
+                                       strain);
+      return !(d.norm() < own);
+    };
+    pairs_.erase(std::remove_if(pairs_.begin(), pairs_.end(), beyond_own_range), pairs_.end());
+  }
   reference_.assign(positions.begin(), positions.end());
   reference_strain_ = strain;
   ++builds_;

@@ -113,6 +113,7 @@ SuspensionModel::SuspensionModel(geometry::ShearBox box, int particles, ModelPar
       solution_(Eigen::VectorXd::Zero(6 * particles)) {
   for (double a : radii_) radius_cubes_ += a * a * a;
   resistance_.set_radii(radii_);
+  neighbours_.set_radii(radii_);
 }
 
 Vec3 SuspensionModel::angular_velocity(int i) const {

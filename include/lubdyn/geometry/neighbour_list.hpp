@@ -71,6 +71,12 @@ class NeighbourList {
 
   void build(const ShearBox& box, std::span<const double> positions, double strain);
 
+  /// Spheres of different radii (docs/model.md §12): `range` is then that of the largest pair,
+  /// and each pair is kept only within its own share of it, range (a_i + a_j)/(2 a_max) + skin
+  /// (the lubrication range (a_i + a_j)(1 + h_c/2) plus the skin, for range = a_max (2 + h_c)).
+  /// The rebuild criterion above holds pair by pair. Empty: one range for all (the default).
+  void set_radii(std::vector<double> radii);
+
   /// Reference configuration of the current list (for checkpoints) and its restoration:
   /// rebuilding from the same reference gives the same pairs, hence the same matrix pattern.
   const std::vector<double>& reference_positions() const { return reference_; }
@@ -87,6 +93,8 @@ class NeighbourList {
   double skin_;
   std::vector<NeighbourPair> pairs_;
   std::vector<double> reference_;
+  std::vector<double> radii_;  // empty: one range for every pair
+  double largest_radius_ = 1.0;
   double reference_strain_ = 0.0;
   std::int64_t builds_ = 0;
 };
