@@ -84,3 +84,28 @@ TEST(BidisperseRun, WritesRadiiAndSpeciesResumesAndAnalyzesPerSpecies) {
 
 }  // namespace
 }  // namespace lubdyn
+
+namespace lubdyn {
+namespace {
+
+// An initial state whose largest radius needs a larger box is refused by `run --check` as by
+// `run`, naming the file, and nothing is written.
+TEST(BidisperseRun, InitialStateRadiiTooLargeForTheBoxAreRefused) {
+  const auto dir = testing::scratch_directory("bidisperse_box");
+  testing::write_text(dir / "state.csv", "x,y,z,r\n1,1,1,1\n5,5,5,3\n");
+  // Box 14 < 2 (3 (2 + 0.5) + 0.3) = 15.6, which radius 3 needs.
+  const nlohmann::json config = {{"particles", {{"initial_state", (dir / "state.csv").string()}, {"box_length", 14.0}}},
+                                 {"contact", {{"roughness", 0.002}, {"friction", 0.0}}},
+                                 {"run", {{"strain", 0.008}, {"sample_interval", 0.008}}},
+                                 {"output", {{"dir", (dir / "out").string()}}}};
+  testing::write_text(dir / "c.json", config.dump());
+  for (const char* verb : {"run --check ", "run --quiet "}) {
+    const auto r = testing::run_lubdyn(std::string(verb) + (dir / "c.json").string(), dir);
+    EXPECT_NE(r.status, 0) << verb;
+    EXPECT_NE(r.err.find("state.csv: the largest radius 3"), std::string::npos) << verb << r.err;
+  }
+  EXPECT_FALSE(std::filesystem::exists(dir / "out" / "summary.json"));
+}
+
+}  // namespace
+}  // namespace lubdyn

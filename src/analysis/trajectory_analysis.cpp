@@ -108,7 +108,10 @@ RunAnalysis analyze_trajectory(const io::H5mdReader& reader, const AnalysisOptio
 
   // |ΔU_t| map.
   const bool contacts = reader.has_contacts();
-  const double h_hi = 2.0 * reader.config_roughness().value_or(0.05);
+  // Contacts reach h = ε(a_α + a_β) (docs/model.md §12): 2ε a_max, 2ε for unit spheres.
+  const double largest_radius =
+      reader.radii().empty() ? 1.0 : *std::max_element(reader.radii().begin(), reader.radii().end());
+  const double h_hi = 2.0 * reader.config_roughness().value_or(0.05) * largest_radius;
   Histogram2D slip = make_grid(-h_hi, h_hi, o.slip_h_bins, 0.0, 180.0, o.slip_theta_bins);
 
   std::vector<double> x, v, w;

@@ -18,6 +18,8 @@ int run_command(const RunArguments& args) {
     double fraction = config.particles.volume_fraction;
     if (!config.particles.initial_state.empty()) {  // N and φ follow from the file: read it too
       const auto state = simulation::read_initial_state_csv(config.particles.initial_state);
+      simulation::check_box_holds_radii(state.radii, config.particles.box_length, config.model.lubrication_cutoff,
+                                        config.model.neighbour_skin, config.particles.initial_state);
       count = static_cast<int>(state.positions.size() / 3);
       fraction = state.radii.empty() ? io::volume_fraction_for(count, config.particles.box_length)
                                      : simulation::volume_fraction_of(state.radii, config.particles.box_length);

@@ -72,6 +72,17 @@ std::vector<int> species_of(const std::vector<double>& radii, const RadiiSpec& s
   return species;
 }
 
+void check_box_holds_radii(const std::vector<double>& radii, double box_length, double lubrication_cutoff,
+                           double skin, const std::string& source) {
+  if (radii.empty()) return;
+  const double largest = *std::max_element(radii.begin(), radii.end());
+  const double reach = largest * (2.0 + lubrication_cutoff) + skin;
+  if (!(box_length > 2.0 * reach))
+    throw std::runtime_error(source + ": the largest radius " + std::to_string(largest) +
+                             " needs particles.box_length > " + std::to_string(2.0 * reach) +
+                             " (2 × (a_max (2 + lubrication.cutoff) + neighbour_list.skin))");
+}
+
 std::vector<int> species_by_size(const std::vector<double>& radii) {
   if (radii.empty()) return {};
   const auto [smallest, largest] = std::minmax_element(radii.begin(), radii.end());

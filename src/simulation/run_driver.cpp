@@ -125,7 +125,8 @@ class RunDriver {
       particles = static_cast<int>(initial.size() / 3);
       volume_fraction_ = radii_.empty() ? io::volume_fraction_for(particles, box_length)
                                         : volume_fraction_of(radii_, box_length);
-      check_box_holds_radii(config_.particles.initial_state);
+      check_box_holds_radii(radii_, box_length, config_.model.lubrication_cutoff, config_.model.neighbour_skin,
+                            config_.particles.initial_state);
     } else if (!config_.particles.radii.empty()) {
       // particles.radii (docs/model.md §12): largest first, each at 0.8 of its radius at φ ≥ 0.35
       // (§7), then overlaps pushed apart to the scaled gap ξ = 2(ε − δ) as below.
@@ -428,16 +429,6 @@ class RunDriver {
     return {particles_, start_strain_, volume_fraction_, placement_radius_, overlap_sweeps_, initial_min_gap_};
   }
 
-  /// The minimum image must be unique over the neighbour list's range, a_max (2 + h_c) + skin.
-  void check_box_holds_radii(const std::string& file) const {
-    if (radii_.empty()) return;
-    const double largest = *std::max_element(radii_.begin(), radii_.end());
-    const double reach = largest * (2.0 + config_.model.lubrication_cutoff) + config_.model.neighbour_skin;
-    if (!(config_.particles.box_length > 2.0 * reach))
-      throw std::runtime_error(file + ": the largest radius " + std::to_string(largest) +
-                               " needs particles.box_length > " + std::to_string(2.0 * reach) +
-                               " (2 × (a_max (2 + lubrication.cutoff) + neighbour_list.skin))");
-  }
 
   nlohmann::json time_breakdown(double wall) const {
     return segment_time_breakdown(model_->times(), model_times_at_setup_, setup_seconds_, output_seconds_, wall);

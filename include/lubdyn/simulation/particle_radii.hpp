@@ -34,6 +34,12 @@ double volume_fraction_of(const std::vector<double>& radii, double box_length);
 /// other distributions).
 std::vector<int> species_of(const std::vector<double>& radii, const RadiiSpec& spec);
 
+/// The minimum image must be unique over the neighbour list's reach, a_max (2 + h_c) + skin:
+/// throws std::runtime_error starting with `source` (the file the radii came from) when the
+/// box is too small for the largest radius. Nothing to check for no radii.
+void check_box_holds_radii(const std::vector<double>& radii, double box_length, double lubrication_cutoff,
+                           double skin, const std::string& source);
+
 /// Species of a set with exactly two distinct radii (an initial state's): 1 for the larger,
 /// 0 for the smaller; empty for one radius or more than two.
 std::vector<int> species_by_size(const std::vector<double>& radii);
