@@ -125,8 +125,9 @@ def main():
         box = summary["box_length"]
         slab = np.abs(snap["z"] - box / 2) < 1.0
         fig, ax = plt.subplots(figsize=(5, 5))
-        for x, y in zip(snap["x"][slab], snap["y"][slab]):
-            ax.add_patch(plt.Circle((x, y), 1.0, fill=False, lw=0.8))
+        radii = snap["r"] if "r" in snap else np.ones(len(snap["x"]))  # column r: unequal radii
+        for x, y, a in zip(snap["x"][slab], snap["y"][slab], radii[slab]):
+            ax.add_patch(plt.Circle((x, y), a, fill=False, lw=0.8))
         ax.set_xlim(0, box)
         ax.set_ylim(0, box)
         ax.set_aspect("equal")
