@@ -34,6 +34,25 @@ inline model::ModelParameters paper_parameters(double roughness = 2e-3, double f
   return p;
 }
 
+/// A : B.
+inline double contract(const Mat3& a, const Mat3& b) { return (a.array() * b.array()).sum(); }
+
+/// One solve of the model at (strain, x) with what the power-balance identity (docs/model.md §11,
+/// identity 10) compares: σ_p and xᵀ(D + ΣR)x from the assembled matrix and the solve's
+/// disturbance velocities x.
+struct SolvedPower {
+  model::StressComponents stress;
+  double dissipated;
+};
+inline SolvedPower solve_for_power(model::SuspensionModel& m, const std::vector<double>& x, double strain) {
+  std::vector<double> v(x.size());
+  m.velocities(strain, x.data(), v.data());
+  Eigen::VectorXd rows, product(6 * m.particles());
+  m.resistance().to_rows(m.disturbance(), rows);
+  m.resistance().multiply(rows, product);
+  return {m.particle_stress(strain, x.data()), rows.dot(product)};
+}
+
 /// Relative difference |a − b| / max(|b|, floor).
 inline double relative_difference(double a, double b, double floor = 1e-300) {
   return std::abs(a - b) / std::max(std::abs(b), floor);

@@ -198,10 +198,6 @@ TEST(PolydisperseModel, PairBlocksAreThoseOfTheUnequalSpherePair) {
   EXPECT_LT((m.right_hand_side() - forces).norm(), 1e-14 * forces.norm());
 }
 
-namespace {
-double contract(const Mat3& a, const Mat3& b) { return (a.array() * b.array()).sum(); }
-}  // namespace
-
 // The power balance (docs/model.md §11 identity 10) for a bidisperse suspension without
 // contacts: (V/6π) σ_hydro : E∞ = Σ_pairs S_E(E∞):E∞ − xᵀ(D + ΣR)x, with x the direct solve's
 // disturbance velocities, S_E the unequal-sphere stresslet at u = 0 evaluated here with the
@@ -221,15 +217,9 @@ TEST(PolydisperseModel, StressBalancesThePowerOfTheSolve) {
   const double strain = 2.0;  // a whole strain: the images of the placement
   m.initialize_contacts(strain, x.data());
   ASSERT_TRUE(m.contacts().empty());
-  std::vector<double> v(3 * n);
-  m.velocities(strain, x.data(), v.data());
-  const model::StressComponents s = m.particle_stress(strain, x.data());
+  const auto [s, dissipated] = lubdyn::testing::solve_for_power(m, x, strain);
   const Mat3 E = geometry::imposed_strain_rate();
   const double scale = 6.0 * std::numbers::pi / (l * l * l);
-  Eigen::VectorXd rows(6 * n), product(6 * n);
-  m.resistance().to_rows(m.disturbance(), rows);
-  m.resistance().multiply(rows, product);
-  const double dissipated = rows.dot(product);
   double strain_part = 0.0, cubes = 0.0;
   int lubricated = 0, unequal = 0;
   for (double a : radii) cubes += a * a * a;
@@ -240,12 +230,12 @@ TEST(PolydisperseModel, StressBalancesThePowerOfTheSolve) {
     if (xi > params.lubrication_cutoff) continue;
     ++lubricated;
     unequal += pair.alpha != pair.beta;
-    strain_part += contract(physics::lubrication_stresslet(d.normalized(), std::max(xi, params.gap_floor), pair, E,
+    strain_part += lubdyn::testing::contract(physics::lubrication_stresslet(d.normalized(), std::max(xi, params.gap_floor), pair, E,
                                                            Eigen::Matrix<double, 12, 1>::Zero()), E);
   }
   ASSERT_GT(unequal, 20);
   ASSERT_GT(lubricated, unequal);
-  const double lhs = contract(s.hydrodynamic, E) / scale, rhs = strain_part - dissipated;
+  const double lhs = lubdyn::testing::contract(s.hydrodynamic, E) / scale, rhs = strain_part - dissipated;
   EXPECT_NEAR(lhs, rhs, 1e-9 * (std::abs(strain_part) + dissipated)) << lhs << " " << rhs;
   EXPECT_LT((s.einstein - scale * cubes * (10.0 / 9.0) * E).norm(), 1e-15);
   EXPECT_EQ(s.contact_normal.norm(), 0.0);

@@ -106,8 +106,6 @@ TEST(Stress, RepulsiveContactGivesPositivePressure) {
   EXPECT_GT(physics::rheology_of(physics::contact_stresslet(2.0 * compressional, compressional)).relative_viscosity, 1.0);
 }
 
-double contract(const Mat3& a, const Mat3& b) { return (a.array() * b.array()).sum(); }
-
 // The model's σ_p, identity 10 (power balance) on a contact-free configuration (F_C = 0):
 // (V/6π) σ_hydro : E∞ = E∞:R_SE:E∞ − xᵀ(D + ΣR)x, with x the CHOLMOD solve's disturbance
 // velocities and xᵀ(D + ΣR)x from the assembled matrix. This ties the stress pass to the
@@ -124,28 +122,21 @@ TEST(Stress, ModelStressBalancesThePowerOfTheSolve) {
   const double strain = 2.0;  // a whole strain: the images of the placement (made at strain 0)
   m.initialize_contacts(strain, x.data());
   ASSERT_TRUE(m.contacts().empty());
-  std::vector<double> v(3 * n);
-  m.velocities(strain, x.data(), v.data());
-  const model::StressComponents s = m.particle_stress(strain, x.data());
+  const auto [s, dissipated] = testing::solve_for_power(m, x, strain);  // σ_p, xᵀ(D + ΣR)x
   const Mat3 E = geometry::imposed_strain_rate();
   const double scale = 6.0 * std::numbers::pi / (l * l * l);
-
-  Eigen::VectorXd rows(6 * n), product(6 * n);
-  m.resistance().to_rows(m.disturbance(), rows);
-  m.resistance().multiply(rows, product);
-  const double dissipated = rows.dot(product);  // xᵀ(D + ΣR)x
-  double strain_part = 0.0;                     // E:R_SE:E = Σ_pairs S_E(E):E
+  double strain_part = 0.0;  // E:R_SE:E = Σ_pairs S_E(E):E
   int lubricated = 0;
   for (const auto& pr : m.neighbour_list().pairs()) {
     const Vec3 d = m.box().minimum_image(position_of(x.data(), pr.j) - position_of(x.data(), pr.i), strain);
     const double h = d.norm() - 2.0;
     if (h > params.lubrication_cutoff) continue;
     ++lubricated;
-    strain_part += contract(physics::lubrication_stresslet(d.normalized(), std::max(h, params.gap_floor), E,
+    strain_part += testing::contract(physics::lubrication_stresslet(d.normalized(), std::max(h, params.gap_floor), E,
                                                            Eigen::Matrix<double, 12, 1>::Zero()), E);
   }
   ASSERT_GT(lubricated, 20);
-  const double lhs = contract(s.hydrodynamic, E) / scale, rhs = strain_part - dissipated;
+  const double lhs = testing::contract(s.hydrodynamic, E) / scale, rhs = strain_part - dissipated;
   EXPECT_NEAR(lhs, rhs, 1e-9 * (std::abs(strain_part) + dissipated)) << lhs << " " << rhs;
   EXPECT_LT((s.einstein - scale * n * (10.0 / 9.0) * E).norm(), 1e-15);
   EXPECT_EQ(s.contact_normal.norm(), 0.0);
