@@ -26,9 +26,7 @@ StressComponents SuspensionModel::particle_stress(double strain, const double* x
 StressComponents SuspensionModel::stresslet_sums(double strain, const double* x) const {
   const Mat3& E = strain_rate_;
   StressComponents s;
-  // (10/9)a³ E∞ per sphere (§11–12).
-  if (radii_.empty()) s.einstein = particles_ * physics::einstein_stresslet(E);
-  else s.einstein = radius_cubes_ * physics::einstein_stresslet(E);
+  s.einstein = radius_cubes_ * physics::einstein_stresslet(E);  // (10/9)a³ E∞ per sphere (§11–12)
   // The stresslet of physics::lubrication_stresslet written as S = a nn + sym(n, v), from the
   // geometry the assembly kept: a few dozen flops a pair, so that the stress at every step
   // stays a small part of it (tests/test_stress.cpp checks it against the solve's power balance).

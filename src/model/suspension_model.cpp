@@ -111,6 +111,7 @@ SuspensionModel::SuspensionModel(geometry::ShearBox box, int particles, ModelPar
       solver_(mobility::make_mobility_solver(parameters.solver)),
       rhs_(Eigen::VectorXd::Zero(6 * particles)),
       solution_(Eigen::VectorXd::Zero(6 * particles)) {
+  radius_cubes_ = radii_.empty() ? particles : 0.0;
   for (double a : radii_) radius_cubes_ += a * a * a;
   resistance_.set_radii(radii_);
   neighbours_.set_radii(radii_);
@@ -433,7 +434,6 @@ bool SuspensionModel::event_layout_changed() { return layout_changed_; }
 
 void SuspensionModel::event_functions(double strain, const double* x, double* g) {
   const int per_slot = events_per_slot();
-  const double contact_gap = parameters_.contact.contact_gap();
   for (std::size_t s = 0; s < published_slots_; ++s) {
     double* gs = g + per_slot * s;
     const std::uint64_t key = s < slot_pair_.size() ? slot_pair_[s] : kFreeSlot;
@@ -442,14 +442,10 @@ void SuspensionModel::event_functions(double strain, const double* x, double* g)
       continue;
     }
     const int i = static_cast<int>(key >> 32), j = static_cast<int>(key & 0xffffffffu);
+    // h = ε(a_α + a_β) and ξ = h_c (§12); for equal unit spheres 2ε and h_c exactly.
     const double h = pair_geometry(i, j, x, strain).gap;
-    if (radii_.empty()) {
-      gs[0] = h - contact_gap;
-      if (per_slot == 2) gs[1] = h - parameters_.lubrication_cutoff;
-    } else {  // h = ε(a_α + a_β) and ξ = h_c (§12)
-      gs[0] = h - contact_law(i, j).contact_gap();
-      if (per_slot == 2) gs[1] = h - 0.5 * contact_distance(i, j) * parameters_.lubrication_cutoff;
-    }
+    gs[0] = h - contact_law(i, j).contact_gap();
+    if (per_slot == 2) gs[1] = h - 0.5 * contact_distance(i, j) * parameters_.lubrication_cutoff;
   }
 }
 

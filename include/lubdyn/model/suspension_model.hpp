@@ -323,7 +323,7 @@ class SuspensionModel final : public integrators::DynamicsModel {
   int particles_;
   ModelParameters parameters_;
   std::vector<double> radii_;  // by particle; empty: the monodisperse model
-  double radius_cubes_ = 0.0;  // Σ a³ (the Einstein stress)
+  double radius_cubes_ = 0.0;  // Σ a³ (the Einstein stress): N for unit spheres
   physics::GapGuard gap_guard_;
   geometry::NeighbourList neighbours_;
   mobility::ResistanceMatrix resistance_;
