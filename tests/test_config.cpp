@@ -235,6 +235,30 @@ std::string readme_default(const std::string& text, const std::string& section, 
 // The defaults that depend on the state point are stated once in code
 // (io::defaults::documented_defaults, which the reader uses) and in configs/README.md's
 // tables: the two must say the same, so a changed default fails here until the guide says so.
+TEST(Config, PairRadiiAreReadAndChecked) {
+  const json contact = {{"roughness", 0.002}, {"friction", 0.5}};
+  const auto pair_error = [&](const json& pair) {
+    try {
+      io::parse_pair_config(json{{"contact", contact}, {"pair", pair}}, "pair.json");
+    } catch (const io::ConfigError& e) {
+      return std::string(e.what());
+    }
+    return std::string();
+  };
+  const io::PairConfig unit = io::parse_pair_config(json{{"contact", contact}}, "pair.json");
+  EXPECT_EQ(unit.radii, (std::array<double, 2>{1.0, 1.0}));
+  const io::PairConfig c = io::parse_pair_config(
+      json{{"contact", contact}, {"pair", {{"radii", {1.0, 2.0}}, {"initial_separation", {-6.0, 0.45, 0.0}}}}},
+      "pair.json");
+  EXPECT_EQ(c.radii, (std::array<double, 2>{1.0, 2.0}));
+  EXPECT_NE(pair_error({{"radii", {1.0, 0.0}}}).find("pair.radii: both radii must be > 0"), std::string::npos);
+  EXPECT_NE(pair_error({{"radii", {1.0}}}).find("pair.radii: must be an array of 2"), std::string::npos);
+  // |r| = 4.01 clears two unit spheres but not a_α + a_β = 3 + 1.5.
+  EXPECT_NE(pair_error({{"radii", {3.0, 1.5}}, {"initial_separation", {-4.0, 0.3, 0.0}}})
+                .find("pair.initial_separation: spheres overlap"),
+            std::string::npos);
+}
+
 TEST(Config, ReadmeStatesTheDefaultsOfTheTable) {
   std::ifstream in(std::string(LUBDYN_SOURCE_DIR) + "/configs/README.md");
   ASSERT_TRUE(in) << "configs/README.md not found";

@@ -11,11 +11,11 @@ function(lubdyn_validation target)
     PROPERTIES LABELS validation ENVIRONMENT "${_env}")
 endfunction()
 
-lubdyn_validation(lubdyn_pair_validation pair/test_pair_validation.cpp)
+lubdyn_validation(lubdyn_pair_validation pair/test_pair_validation.cpp pair/test_unequal_pair_validation.cpp)
 lubdyn_validation(lubdyn_adaptive_validation adaptive/test_pair_convergence.cpp adaptive/test_many_body.cpp)
 
 # Fast subset in the default suite: the claims that take about a second each.
 add_test(NAME pair_validation_fast
   COMMAND lubdyn_pair_validation
-    --gtest_filter=PairValidation.A_*:PairValidation.C_*:PairValidation.G_*:PairValidation.E_*)
+    --gtest_filter=PairValidation.A_*:PairValidation.C_*:PairValidation.G_*:PairValidation.E_*:UnequalPairValidation.Planar*:UnequalPairValidation.Exchanging*)
 set_tests_properties(pair_validation_fast PROPERTIES ENVIRONMENT "${_env}")

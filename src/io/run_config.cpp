@@ -317,8 +317,14 @@ PairConfig parse_pair_config(const nlohmann::json& root, const std::string& file
   r.declare_section("pair");
   const auto sep = r.number_array("pair", "initial_separation", 3, std::vector<double>{-4.0, 0.3, 0.0});
   std::copy(sep.begin(), sep.end(), c.initial_separation.begin());
+  const auto radii = r.number_array("pair", "radii", 2, std::vector<double>{1.0, 1.0});
+  const bool radii_valid = radii[0] > 0.0 && radii[1] > 0.0;
+  if (!radii_valid) r.error("pair.radii", "both radii must be > 0");
+  std::copy(radii.begin(), radii.end(), c.radii.begin());
   const double distance = std::sqrt(sep[0] * sep[0] + sep[1] * sep[1] + sep[2] * sep[2]);
-  if (distance <= 2.0) r.error("pair.initial_separation", "spheres overlap at the start (|r| ≤ 2)");
+  if (radii_valid && distance <= radii[0] + radii[1])
+    r.error("pair.initial_separation", "spheres overlap at the start (|r| ≤ a_α + a_β = " +
+                                           std::to_string(radii[0] + radii[1]) + ")");
   // β approaches α only from upstream: relative flow is (y, 0, 0), so x and y need opposite signs.
   if (!(sep[0] * sep[1] < 0.0))
     r.error("pair.initial_separation", "x and y must have opposite signs (β starts upstream of α)");

@@ -32,15 +32,17 @@ PairRow make_row(const model::SuspensionModel& model, double strain, const doubl
   const Vec6 ua = model.disturbance().segment<6>(0);
   const Vec6 ub = model.disturbance().segment<6>(6);
   const Vec3 wa = model.angular_velocity(0), wb = model.angular_velocity(1);
-  const auto& law = model.parameters().contact;
+  const physics::ContactLaw law = model.contact_law(0, 1);
+  const physics::PairRadii radii = model.pair_radii(0, 1);
   PairRow row{};
   row.strain = strain;
   row.x = d.x();
   row.y = d.y();
   row.z = d.z();
-  row.h = distance - 2.0;
+  row.h = distance - model.contact_distance(0, 1);
   row.theta_deg = std::acos(std::clamp(-d.x() / distance, -1.0, 1.0)) * 180.0 / std::numbers::pi;
-  row.dUt = physics::relative_surface_velocity(n, d, ua.head<3>(), ub.head<3>(), wa, wb).norm();
+  row.dUt = physics::relative_surface_velocity(n, d, ua.head<3>(), ub.head<3>(), wa, wb, 1.0,
+                                               radii.alpha, radii.beta).norm();
   row.rel_speed = Vec3(v[3] - v[0], v[4] - v[1], v[5] - v[2]).norm();
   row.omega_r = wa.z() + wb.z() - 2.0 * geometry::imposed_rotation().z();
   row.mu_fn = law.friction * law.hertz_normal_force_magnitude(row.h);
@@ -89,7 +91,8 @@ void write_csv(const std::string& path, const std::vector<PairRow>& rows) {
 
 PairResult run_pair(const io::PairConfig& config, const PairOptions& options) {
   const auto wall_start = std::chrono::steady_clock::now();
-  model::SuspensionModel model(geometry::ShearBox::unbounded(), 2, config.model);
+  model::SuspensionModel model(geometry::ShearBox::unbounded(), 2, config.model,
+                               {config.radii[0], config.radii[1]});
   integrators::SundialsContext context;
   integrators::StateVector state(6, context);
   const auto& s = config.initial_separation;
@@ -98,7 +101,7 @@ PairResult run_pair(const io::PairConfig& config, const PairOptions& options) {
     state.data()[a] = -0.5 * s[a];
     state.data()[3 + a] = 0.5 * s[a];
   }
-  const auto& law = config.model.contact;
+  const physics::ContactLaw law = model.contact_law(0, 1);  // this pair's radii (§12)
   const double contact_gap = law.contact_gap();
   const double x_start = s[0];
 
@@ -175,6 +178,7 @@ PairResult run_pair(const io::PairConfig& config, const PairOptions& options) {
   auto& summary = result.summary;
   summary = {
       {"lubdyn_version", kVersion},
+      {"radii", {config.radii[0], config.radii[1]}},
       {"y_initial", s[1]},
       {"y_final", last.y},
       {"final_strain", last.strain},
@@ -187,7 +191,8 @@ PairResult run_pair(const io::PairConfig& config, const PairOptions& options) {
       {"theta_onset_deg", theta_onset},
       {"theta_loss_deg", theta_loss},
       {"h_min", h_min},
-      {"roughness", law.roughness},
+      {"roughness", config.model.contact.roughness},  // ε; the pair touches at h = ε(a_α + a_β)
+      {"contact_gap", contact_gap},
       {"delta", law.delta},
       {"friction", law.friction},
       {"normal_stiffness", law.normal_stiffness},

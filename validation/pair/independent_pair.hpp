@@ -24,6 +24,57 @@ struct IndependentPairResult {
   double y_final = 0, h_min = 1e300, onset = -1, loss = -1, theta_loss_deg = -1, strain = 0;
 };
 
+inline double pair_theta_deg(double x, double y) {
+  return std::acos(std::clamp(-x / std::hypot(x, y), -1.0, 1.0)) * 180.0 / 3.14159265358979323846;
+}
+
+/// Classical RK4 of r = (x, y) from (x0, y0) until x ≥ −x0, with the spring held over each
+/// step and updated at its end from the start-of-step sliding speed and normal force.
+/// `Pair` gives rates(x, y, spring) → {dx, dy, sliding, normal_force}, gap(x, y),
+/// contact_gap() and spring_cap(normal_force).
+template <class Pair>
+IndependentPairResult integrate_pair_rk4(const Pair& pair, double x0, double y0, double dt,
+                                         double max_strain) {
+  IndependentPairResult r;
+  double x = x0, y = y0, spring = 0.0, t = 0.0;
+  bool in_contact = false;
+  const double gap_c = pair.contact_gap();
+  double h_prev = pair.gap(x, y), theta_prev = pair_theta_deg(x, y);
+  while (x < -x0 && t < max_strain) {
+    const auto k1 = pair.rates(x, y, spring);
+    const auto k2 = pair.rates(x + 0.5 * dt * k1.dx, y + 0.5 * dt * k1.dy, spring);
+    const auto k3 = pair.rates(x + 0.5 * dt * k2.dx, y + 0.5 * dt * k2.dy, spring);
+    const auto k4 = pair.rates(x + dt * k3.dx, y + dt * k3.dy, spring);
+    x += dt / 6 * (k1.dx + 2 * k2.dx + 2 * k3.dx + k4.dx);
+    y += dt / 6 * (k1.dy + 2 * k2.dy + 2 * k3.dy + k4.dy);
+    t += dt;
+    // Spring: start-of-step sliding and normal force; onset ξ = 0; loss forgets it.
+    const double h = pair.gap(x, y);
+    if (in_contact) {
+      const double cap = pair.spring_cap(k1.normal_force);
+      spring = std::clamp(spring + k1.sliding * dt, -cap, cap);
+    }
+    const bool now = h <= gap_c;
+    if (now && !in_contact) {
+      spring = 0.0;
+      if (r.onset < 0) r.onset = t - dt + dt * (gap_c - h_prev) / (h - h_prev);
+    }
+    if (!now && in_contact) {
+      spring = 0.0;
+      r.loss = t - dt + dt * (gap_c - h_prev) / (h - h_prev);
+      const double th = pair_theta_deg(x, y);
+      r.theta_loss_deg = theta_prev + (th - theta_prev) * (gap_c - h_prev) / (h - h_prev);
+    }
+    in_contact = now;
+    r.h_min = std::min(r.h_min, h);
+    h_prev = h;
+    theta_prev = pair_theta_deg(x, y);
+  }
+  r.y_final = y;
+  r.strain = t;
+  return r;
+}
+
 class IndependentPair {
  public:
   explicit IndependentPair(IndependentPairParameters p) : p_(p) {
@@ -52,51 +103,16 @@ class IndependentPair {
     return {y + 2 * s * nx + 2 * u * tx, 2 * s * ny + 2 * u * ty, 2 * u - y * ny + 1 - 2 * w, fc};
   }
 
+  double contact_gap() const { return 2 * p_.roughness; }
+  double gap(double x, double y) const { return std::hypot(x, y) - 2.0; }
+  double spring_cap(double normal_force) const { return p_.friction * normal_force / kt_; }
+
   /// Run from r = (x0, y0) until x ≥ −x0 (β passed α by the same distance).
   IndependentPairResult run(double x0, double y0, double dt, double max_strain = 200) const {
-    IndependentPairResult r;
-    double x = x0, y = y0, spring = 0.0, t = 0.0;
-    bool in_contact = false;
-    double h_prev = std::hypot(x, y) - 2, theta_prev = theta(x, y);
-    while (x < -x0 && t < max_strain) {
-      const Rates k1 = rates(x, y, spring);
-      const Rates k2 = rates(x + 0.5 * dt * k1.dx, y + 0.5 * dt * k1.dy, spring);
-      const Rates k3 = rates(x + 0.5 * dt * k2.dx, y + 0.5 * dt * k2.dy, spring);
-      const Rates k4 = rates(x + dt * k3.dx, y + dt * k3.dy, spring);
-      x += dt / 6 * (k1.dx + 2 * k2.dx + 2 * k3.dx + k4.dx);
-      y += dt / 6 * (k1.dy + 2 * k2.dy + 2 * k3.dy + k4.dy);
-      t += dt;
-      // Spring: start-of-step sliding and normal force; onset ξ = 0; loss forgets it.
-      const double h = std::hypot(x, y) - 2;
-      if (in_contact) {
-        const double cap = p_.friction * k1.normal_force / kt_;
-        spring = std::clamp(spring + k1.sliding * dt, -cap, cap);
-      }
-      const bool now = h <= 2 * p_.roughness;
-      if (now && !in_contact) {
-        spring = 0.0;
-        if (r.onset < 0) r.onset = t - dt + dt * (2 * p_.roughness - h_prev) / (h - h_prev);
-      }
-      if (!now && in_contact) {
-        spring = 0.0;
-        r.loss = t - dt + dt * (2 * p_.roughness - h_prev) / (h - h_prev);
-        const double th = theta(x, y);
-        r.theta_loss_deg = theta_prev + (th - theta_prev) * (2 * p_.roughness - h_prev) / (h - h_prev);
-      }
-      in_contact = now;
-      r.h_min = std::min(r.h_min, h);
-      h_prev = h;
-      theta_prev = theta(x, y);
-    }
-    r.y_final = y;
-    r.strain = t;
-    return r;
+    return integrate_pair_rk4(*this, x0, y0, dt, max_strain);
   }
 
  private:
-  static double theta(double x, double y) {
-    return std::acos(std::clamp(-x / std::hypot(x, y), -1.0, 1.0)) * 180.0 / 3.14159265358979323846;
-  }
   IndependentPairParameters p_;
   double kn_, kt_;
 };

@@ -76,6 +76,7 @@ struct RunConfig : CommonConfig {
 
 struct PairConfig : CommonConfig {
   std::array<double, 3> initial_separation{-4.0, 0.3, 0.0};
+  std::array<double, 2> radii{1.0, 1.0};  // a_α, a_β in reference radii (docs/model.md §12)
   double max_strain = 200.0;
   double output_interval = 0.002;  // strain between pair.csv rows (contact events always written)
 };

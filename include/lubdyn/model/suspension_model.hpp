@@ -210,6 +210,22 @@ class SuspensionModel final : public integrators::DynamicsModel {
   const ModelCounters& counters() const { return counters_; }
   const ModelTimes& times() const { return times_; }
 
+  /// a_α + a_β: the distance at which the surfaces touch (h = 0).
+  double contact_distance(int i, int j) const {
+    return radii_.empty() ? 2.0 : radii_[static_cast<std::size_t>(i)] + radii_[static_cast<std::size_t>(j)];
+  }
+  /// The pair's radii (both 1 for the monodisperse model).
+  physics::PairRadii pair_radii(int i, int j) const {
+    if (radii_.empty()) return {};
+    return {radii_[static_cast<std::size_t>(i)], radii_[static_cast<std::size_t>(j)]};
+  }
+  /// The contact law of pair (i, j): ContactLaw::for_radii of the pair's radii (§12), or the
+  /// model's law itself for equal spheres.
+  physics::ContactLaw contact_law(int i, int j) const {
+    if (radii_.empty()) return parameters_.contact;
+    return parameters_.contact.for_radii(radii_[static_cast<std::size_t>(i)], radii_[static_cast<std::size_t>(j)]);
+  }
+
  private:
   struct PairGeometry {
     Vec3 separation;  // minimum image r_β − r_α
@@ -230,21 +246,6 @@ class SuspensionModel final : public integrators::DynamicsModel {
         shear_.image_strain(strain));
     const double distance = d.norm();
     return {d, distance, distance - contact_distance(i, j)};
-  }
-  /// a_α + a_β: the distance at which the surfaces touch (h = 0).
-  double contact_distance(int i, int j) const {
-    return radii_.empty() ? 2.0 : radii_[static_cast<std::size_t>(i)] + radii_[static_cast<std::size_t>(j)];
-  }
-  /// The pair's radii (both 1 for the monodisperse model).
-  physics::PairRadii pair_radii(int i, int j) const {
-    if (radii_.empty()) return {};
-    return {radii_[static_cast<std::size_t>(i)], radii_[static_cast<std::size_t>(j)]};
-  }
-  /// The contact law of pair (i, j): ContactLaw::for_radii of the pair's radii (§12), or the
-  /// model's law itself for equal spheres.
-  physics::ContactLaw contact_law(int i, int j) const {
-    if (radii_.empty()) return parameters_.contact;
-    return parameters_.contact.for_radii(radii_[static_cast<std::size_t>(i)], radii_[static_cast<std::size_t>(j)]);
   }
   /// Gap, normal, |F_n| and ΔU_t of contact c at (strain, x) from the latest solve.
   void update_kinematics(Contact& c, double strain, const double* x) const;

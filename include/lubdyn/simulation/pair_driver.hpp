@@ -13,7 +13,7 @@ namespace lubdyn::simulation {
 struct PairRow {
   double strain;
   double x, y, z;        // r_β − r_α
-  double h;              // gap |r| − 2
+  double h;              // gap |r| − a_α − a_β
   double theta_deg;      // angle between r_αβ and −x
   double dUt;            // |ΔU_t|
   double rel_speed;      // |U_β − U_α|
