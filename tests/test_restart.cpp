@@ -329,19 +329,12 @@ TEST(Threads, NearContactCgOnTwoThreadsIsBitwiseIdenticalToOne) {
 // them (A's storage order; A numbered by slabs on both runs), and must give the one-thread
 // pair loop's frames bit for bit (it fails when a thread adds the pairs from the other
 // thread's rows after its own instead of before: the sums then round differently; tried).
-TEST(Threads, SharedAssemblyOnTwoThreadsIsBitwiseIdenticalToOne) {
-  const fs::path base = testing::scratch_directory("threads-assembly");
+/// Runs `c` (a near-contact config) on one and on two threads under `base` and compares them.
+void expect_shared_assembly_bitwise(const fs::path& base, nlohmann::json c) {
   for (int threads : {1, 2}) {
     std::string name = "t";  // appended, as above: GCC 12 warns (-Wrestrict) on "t" + std::string
     name += std::to_string(threads);
-    auto c = near_contact_config_for(base / name);
-    c["particles"]["box_length"] = 15.5;
-    c["solver"]["subdomain_size"] = 100;
-    // 300 steps: enough, since the sums differ from the first assembly on; the test also runs
-    // under the sanitizers, ~5× slower.
-    c["run"]["warmup_strain"] = 0.02;
-    c["run"]["strain"] = 0.04;
-    c["run"]["sample_interval"] = 0.01;
+    c["output"]["dir"] = (base / name).string();
     ASSERT_NO_FATAL_FAILURE(run_on_threads(c, base / (name + ".json"), threads));
   }
   const auto j1 = read_summary(base / "t1");
@@ -349,6 +342,34 @@ TEST(Threads, SharedAssemblyOnTwoThreadsIsBitwiseIdenticalToOne) {
   expect_same_datasets(base / "t1", base / "t2", {"/particles/all/position/value", "/particles/all/velocity/value",
                                                   "/particles/all/angular_velocity/value", "/observables/stress/value"});
   EXPECT_EQ(j1.at("cg_iterations"), read_summary(base / "t2").at("cg_iterations"));
+}
+
+nlohmann::json shared_assembly_config(const fs::path& base, double box_length) {
+  auto c = near_contact_config_for(base / "t1");
+  c["particles"]["box_length"] = box_length;
+  c["solver"]["subdomain_size"] = 100;
+  // 300 steps: enough, since the sums differ from the first assembly on; the test also runs
+  // under the sanitizers, ~5× slower.
+  c["run"]["warmup_strain"] = 0.02;
+  c["run"]["strain"] = 0.04;
+  c["run"]["sample_interval"] = 0.01;
+  return c;
+}
+
+TEST(Threads, SharedAssemblyOnTwoThreadsIsBitwiseIdenticalToOne) {
+  const fs::path base = testing::scratch_directory("threads-assembly");
+  expect_shared_assembly_bitwise(base, shared_assembly_config(base, 15.5));
+}
+
+// The same with unequal spheres (bidisperse 1 : 1.4, ~285 particles at φ = 0.3, L = 18):
+// the pairs' radii enter every term the threads add (the ξ gaps, the blocks of the pair's
+// radius order, the contact laws), so a thread that read another pair's radii, or the
+// equal-sphere terms, would change the sums.
+TEST(Threads, SharedAssemblyOfUnequalSpheresOnTwoThreadsIsBitwiseIdenticalToOne) {
+  const fs::path base = testing::scratch_directory("threads-assembly-bidisperse");
+  auto c = shared_assembly_config(base, 18.0);
+  c["particles"]["radii"] = {{"distribution", "bidisperse"}, {"ratio", 1.4}, {"large_volume_share", 0.5}};
+  expect_shared_assembly_bitwise(base, c);
 }
 
 // With OMP_PROC_BIND set, as cluster job scripts often set it, the run that lubdyn re-executes

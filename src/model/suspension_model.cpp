@@ -60,7 +60,10 @@ struct OneParticle {
   bool records;
   void lubrication(const physics::LubricationBlocks& b, const Eigen::Matrix<double, 12, 1>& f, double h, bool floored) {
     a.add_diagonal(p, alpha ? b.aa : b.bb);
-    a.add_pair_block_in_column(k, p, alpha ? b.ba : b.ab);
+    // α's column holds the block of β's rows: abᵀ, as ResistanceMatrix::add_pair writes it,
+    // not b.ba, which for unequal spheres comes from row β's scalars and differs by rounding.
+    if (alpha) a.add_pair_block_in_column(k, p, b.ab.transpose());
+    else a.add_pair_block_in_column(k, p, b.ab);
     if (alpha) force += f.head<6>(); else force += f.tail<6>();
     if (records) {
       a.set_pair_gap(k, h);
