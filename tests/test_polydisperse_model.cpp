@@ -198,6 +198,29 @@ TEST(PolydisperseModel, PairBlocksAreThoseOfTheUnequalSpherePair) {
   EXPECT_LT((m.right_hand_side() - forces).norm(), 1e-14 * forces.norm());
 }
 
+// CVODE's event functions for unequal spheres (§12) are zero where the pair touches, h =
+// ε(a_α + a_β), and where its lubrication ends, ξ = h_c, i.e. h = h_c (a_α + a_β)/2: at a
+// gap h between them both are negative, beyond both positive. The equal-sphere levels 2ε and
+// h_c would put the signs elsewhere (h_c (a_α + a_β)/2 = 0.9 here, against h_c = 0.5).
+TEST(PolydisperseModel, EventsSitAtThePairsContactAndCutoffGaps) {
+  const auto params = lubdyn::testing::paper_parameters(0.002, 0.5);
+  const double a = 1.0, b = 2.6;
+  const Vec3 n = Vec3(-0.6, 0.8, 0.0);
+  for (const double h : {5e-3, 0.3, 0.7, 1.0}) {
+    std::vector<double> x = {0.0, 0.0, 0.0, (a + b + h) * n.x(), (a + b + h) * n.y(), 0.0};
+    model::SuspensionModel m(geometry::ShearBox::unbounded(), 2, params, {a, b});
+    std::vector<double> v(6);
+    m.initialize_contacts(0.0, x.data());
+    m.begin_step(0.0, x.data(), v.data());
+    ASSERT_GE(m.event_count(), 2) << h;  // the pair is listed: (a + b)(1 + h_c/2) + skin = 4.8
+    std::vector<double> g(static_cast<std::size_t>(m.event_count()));
+    m.event_functions(0.0, x.data(), g.data());
+    // Slot 0 is the one pair: (contact, cutoff).
+    EXPECT_NEAR(g[0], h - 0.002 * (a + b), 1e-12) << h;
+    EXPECT_NEAR(g[1], h - 0.5 * 0.5 * (a + b), 1e-12) << h;
+  }
+}
+
 // The power balance (docs/model.md §11 identity 10) for a bidisperse suspension without
 // contacts: (V/6π) σ_hydro : E∞ = Σ_pairs S_E(E∞):E∞ − xᵀ(D + ΣR)x, with x the direct solve's
 // disturbance velocities, S_E the unequal-sphere stresslet at u = 0 evaluated here with the
