@@ -88,6 +88,33 @@ TEST(Campaign, ExpansionOfProductsZipsAndSeeds) {
   for (std::size_t k = 0; k < campaign.runs.size(); ++k) EXPECT_EQ(again.runs[k].name, campaign.runs[k].name);
 }
 
+// A nested key sweeps a key of a nested section (particles.radii): the runs are named by
+// its last component, and each run's radii hold the swept value next to the base's others.
+TEST(Campaign, NestedKeysSweepNestedSections) {
+  const auto dir = testing::scratch_directory("campaign-nested");
+  auto base = tiny_base();
+  base["particles"] = {{"volume_fraction", 0.3}, {"box_length", 12.0},
+                       {"radii", {{"distribution", "bidisperse"}, {"ratio", 1.4}, {"large_volume_share", 0.5}}}};
+  testing::write_text(dir / "c.json",
+                      nlohmann::json({{"base", base}, {"product", {{"particles.radii.ratio", {1.2, 1.6}}}}}).dump());
+  const auto campaign = io::load_campaign((dir / "c.json").string());
+  ASSERT_EQ(campaign.runs.size(), 2u);
+  EXPECT_EQ(campaign.runs[0].name, "ratio-1.2_seed-1");
+  EXPECT_EQ(campaign.runs[1].config["particles"]["radii"]["ratio"], 1.6);
+  EXPECT_EQ(campaign.runs[1].config["particles"]["radii"]["large_volume_share"], 0.5);
+  EXPECT_EQ(campaign.runs[1].parameters["particles.radii.ratio"], 1.6);
+  // Through a key that is not a section: named, before any work.
+  testing::write_text(dir / "bad.json",
+                      nlohmann::json({{"base", base}, {"product", {{"particles.box_length.x", {1.0}}}}}).dump());
+  try {
+    io::load_campaign((dir / "bad.json").string());
+    ADD_FAILURE() << "a key through a number was accepted";
+  } catch (const io::ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find("particles.box_length.x: particles.box_length is not a section"), std::string::npos)
+        << e.what();
+  }
+}
+
 TEST(Campaign, BadCampaignsAreRefusedBeforeAnyWork) {
   const auto dir = testing::scratch_directory("campaign-bad");
   auto error_of = [&](const nlohmann::json& c) {

@@ -1,3 +1,4 @@
+#include <algorithm>
 #include "lubdyn/io/campaign.hpp"
 
 #include <cstdio>
@@ -20,14 +21,23 @@ std::string format_value(const nlohmann::json& v) {
   return v.dump();
 }
 
-std::string leaf(const std::string& dotted) { return dotted.substr(dotted.find('.') + 1); }
+/// The run-name part of a key: its last component ("friction" of "contact.friction",
+/// "ratio" of "particles.radii.ratio").
+std::string leaf(const std::string& dotted) { return dotted.substr(dotted.rfind('.') + 1); }
 
 }  // namespace
 
 void set_config_key(nlohmann::json& config, const std::string& dotted, const nlohmann::json& value) {
-  const auto dot = dotted.find('.');
-  if (dot == std::string::npos) throw std::invalid_argument(dotted);
-  config[dotted.substr(0, dot)][dotted.substr(dot + 1)] = value;
+  if (dotted.find('.') == std::string::npos) throw std::invalid_argument(dotted + ": not \"section.key\"");
+  nlohmann::json* node = &config;
+  std::size_t start = 0;
+  for (auto dot = dotted.find('.'); dot != std::string::npos; start = dot + 1, dot = dotted.find('.', start)) {
+    nlohmann::json& child = (*node)[dotted.substr(start, dot - start)];
+    if (!child.is_null() && !child.is_object())
+      throw std::invalid_argument(dotted.substr(0, dot) + " is not a section (an object) in the base config");
+    node = &child;
+  }
+  (*node)[dotted.substr(start)] = value;
 }
 
 Campaign load_campaign(const std::string& path) {
@@ -129,7 +139,12 @@ Campaign load_campaign(const std::string& path) {
     std::string point;
     for (std::size_t a = 0; a < choices.size(); ++a)
       for (const auto& [key, value] : choices[a][index[a]]) {
-        set_config_key(point_config, key, value);
+        try {
+          set_config_key(point_config, key, value);
+        } catch (const std::invalid_argument& e) {
+          const std::string line = path + ": " + key + ": " + e.what();
+          if (std::find(errors.begin(), errors.end(), line) == errors.end()) errors.push_back(line);
+        }
         parameters[key] = value;
         if (!point.empty()) point += '_';
         point += leaf(key);

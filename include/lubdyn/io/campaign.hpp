@@ -28,7 +28,8 @@ struct Campaign {
 /// ConfigError listing every problem, naming the campaign file, the key and the run.
 Campaign load_campaign(const std::string& path);
 
-/// Set "section.key" in a config object (creating the section).
+/// Set "section.key", or a nested "section.sub.key", in a config object (creating what is
+/// missing); std::invalid_argument if a component on the way is not an object.
 void set_config_key(nlohmann::json& config, const std::string& dotted, const nlohmann::json& value);
 
 }  // namespace lubdyn::io
