@@ -38,7 +38,12 @@ TEST(ParticleRadii, BidisperseCountsGiveTheVolumeShareAndFraction) {
       EXPECT_NEAR(simulation::volume_fraction_of(radii, box), phi, (half_large + 0.5 * kUnitVolume) / l3);
       EXPECT_NEAR(large / total, share, (half_large + 0.5 * kUnitVolume) / total) << ratio << " " << share;
       EXPECT_TRUE(std::is_sorted(radii.rbegin(), radii.rend())) << "largest first";
-      const auto species = simulation::species_of(radii, spec);
+      // Species 1 the large spheres, 0 the small; none when the share leaves one size only.
+      const auto species = simulation::species_by_size(radii);
+      if (share == 0.0 || share == 1.0) {
+        EXPECT_TRUE(species.empty()) << share;
+        continue;
+      }
       ASSERT_EQ(species.size(), radii.size());
       for (std::size_t k = 0; k < radii.size(); ++k) EXPECT_EQ(species[k], radii[k] == ratio ? 1 : 0);
     }

@@ -21,8 +21,7 @@ int run_command(const RunArguments& args) {
       simulation::check_box_holds_radii(state.radii, config.particles.box_length, config.model.lubrication_cutoff,
                                         config.model.neighbour_skin, config.particles.initial_state);
       count = static_cast<int>(state.positions.size() / 3);
-      fraction = state.radii.empty() ? io::volume_fraction_for(count, config.particles.box_length)
-                                     : simulation::volume_fraction_of(state.radii, config.particles.box_length);
+      fraction = simulation::volume_fraction_of(state.radii, count, config.particles.box_length);
     }
     std::printf("%s: config OK (N = %d, phi = %.4f)\n", args.config.c_str(), count, fraction);
     return 0;

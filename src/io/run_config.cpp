@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <numbers>
 
+#include "lubdyn/geometry/neighbour_list.hpp"
 #include "lubdyn/io/config_defaults.hpp"
 #include "lubdyn/io/config_reader.hpp"
 
@@ -271,7 +272,7 @@ RunConfig parse_run_config(const nlohmann::json& root, const std::string& file) 
   // The neighbour list reaches a_max (2 + h_c) + skin (suspension_model.cpp); an initial
   // state's radii are checked when it is read (run_driver.cpp).
   const double largest = p.radii.empty() ? 1.0 : *std::max_element(p.radii.begin(), p.radii.end());
-  const double list_cutoff = largest * (2.0 + c.model.lubrication_cutoff) + c.model.neighbour_skin;
+  const double list_cutoff = geometry::lubrication_reach(largest, c.model.lubrication_cutoff) + c.model.neighbour_skin;
   if (!(p.box_length > 2.0 * list_cutoff))
     r.error("particles.box_length", "must exceed 2 × (a_max (2 + lubrication.cutoff) + neighbour_list.skin) = " +
                                         std::to_string(2.0 * list_cutoff) + " for a unique minimum image");

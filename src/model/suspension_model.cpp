@@ -98,7 +98,7 @@ std::vector<double> unless_all_unit(std::vector<double> radii, int particles) {
 /// (a_α + a_β)(1 + h_c/2) ≤ a_max (2 + h_c); 2 + h_c for equal spheres.
 double list_cutoff(const std::vector<double>& radii, double lubrication_cutoff) {
   const double largest = radii.empty() ? 1.0 : *std::max_element(radii.begin(), radii.end());
-  return radii.empty() ? 2.0 + lubrication_cutoff : largest * (2.0 + lubrication_cutoff);
+  return geometry::lubrication_reach(largest, lubrication_cutoff);
 }
 
 }  // namespace

@@ -7,6 +7,9 @@
 #include <random>
 #include <stdexcept>
 
+#include "lubdyn/geometry/neighbour_list.hpp"
+#include "lubdyn/io/run_config.hpp"
+
 namespace lubdyn::simulation {
 namespace {
 
@@ -59,24 +62,21 @@ std::vector<double> radii_for_volume_fraction(const RadiiSpec& spec, double volu
   return radii;
 }
 
+double volume_fraction_of(const std::vector<double>& radii, int count, double box_length) {
+  return radii.empty() ? io::volume_fraction_for(count, box_length) : volume_fraction_of(radii, box_length);
+}
+
 double volume_fraction_of(const std::vector<double>& radii, double box_length) {
   double solid = 0.0;
   for (double a : radii) solid += kUnitVolume * a * a * a;
   return solid / (box_length * box_length * box_length);
 }
 
-std::vector<int> species_of(const std::vector<double>& radii, const RadiiSpec& spec) {
-  if (spec.distribution != RadiiDistribution::bidisperse) return {};
-  std::vector<int> species(radii.size());
-  for (std::size_t k = 0; k < radii.size(); ++k) species[k] = radii[k] == spec.ratio && spec.ratio != 1.0 ? 1 : 0;
-  return species;
-}
-
 void check_box_holds_radii(const std::vector<double>& radii, double box_length, double lubrication_cutoff,
                            double skin, const std::string& source) {
   if (radii.empty()) return;
   const double largest = *std::max_element(radii.begin(), radii.end());
-  const double reach = largest * (2.0 + lubrication_cutoff) + skin;
+  const double reach = geometry::lubrication_reach(largest, lubrication_cutoff) + skin;
   if (!(box_length > 2.0 * reach))
     throw std::runtime_error(source + ": the largest radius " + std::to_string(largest) +
                              " needs particles.box_length > " + std::to_string(2.0 * reach) +

@@ -98,9 +98,7 @@ class RunDriver {
     layout_.contacts = config_.output.contacts;
     layout_.parameters = config_.resolved;
     layout_.radii = radii_;
-    layout_.species = config_.particles.radii_spec.distribution == RadiiDistribution::bidisperse
-                          ? species_of(radii_, config_.particles.radii_spec)
-                          : species_by_size(radii_);
+    layout_.species = species_by_size(radii_);
   }
 
   void prepare_fresh() {
@@ -123,8 +121,7 @@ class RunDriver {
       initial = std::move(read.positions);
       radii_ = std::move(read.radii);
       particles = static_cast<int>(initial.size() / 3);
-      volume_fraction_ = radii_.empty() ? io::volume_fraction_for(particles, box_length)
-                                        : volume_fraction_of(radii_, box_length);
+      volume_fraction_ = volume_fraction_of(radii_, particles, box_length);
       check_box_holds_radii(radii_, box_length, config_.model.lubrication_cutoff, config_.model.neighbour_skin,
                             config_.particles.initial_state);
     } else if (!config_.particles.radii.empty()) {

@@ -53,6 +53,13 @@ enum class PairEnd { both, i, j };
 PairsByParticle pairs_by_particle(int particles, std::span<const NeighbourPair> pairs, PairEnd end = PairEnd::both,
                                   std::span<const std::size_t> visit = {});
 
+/// The largest centre distance at which spheres of radii ≤ a_max feel each other's
+/// lubrication: a_max (2 + h_c) (docs/model.md §12), exactly 2 + h_c for unit spheres. The
+/// list adds its skin to it; the box must exceed twice that for a unique minimum image.
+inline double lubrication_reach(double largest_radius, double lubrication_cutoff) {
+  return largest_radius * (2.0 + lubrication_cutoff);
+}
+
 class NeighbourList {
  public:
   /// `range`: centre distance that must be covered (2 + lubrication cutoff); `skin` > 0.

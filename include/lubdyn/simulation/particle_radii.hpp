@@ -29,10 +29,9 @@ std::vector<double> radii_for_volume_fraction(const RadiiSpec& spec, double volu
 
 /// Σ (4π/3) a³ / L³.
 double volume_fraction_of(const std::vector<double>& radii, double box_length);
-
-/// Species per sphere for a bidisperse set: 1 for the large radius, 0 for the small (empty for
-/// other distributions).
-std::vector<int> species_of(const std::vector<double>& radii, const RadiiSpec& spec);
+/// φ of `count` spheres of these radii, or of unit radius when `radii` is empty (an initial
+/// state without a column r).
+double volume_fraction_of(const std::vector<double>& radii, int count, double box_length);
 
 /// The minimum image must be unique over the neighbour list's reach, a_max (2 + h_c) + skin:
 /// throws std::runtime_error starting with `source` (the file the radii came from) when the
@@ -40,8 +39,8 @@ std::vector<int> species_of(const std::vector<double>& radii, const RadiiSpec& s
 void check_box_holds_radii(const std::vector<double>& radii, double box_length, double lubrication_cutoff,
                            double skin, const std::string& source);
 
-/// Species of a set with exactly two distinct radii (an initial state's): 1 for the larger,
-/// 0 for the smaller; empty for one radius or more than two.
+/// Species of a set with exactly two distinct radii (a bidisperse placement's, or an initial
+/// state's): 1 for the larger, 0 for the smaller; empty for one radius or more than two.
 std::vector<int> species_by_size(const std::vector<double>& radii);
 
 }  // namespace lubdyn::simulation
