@@ -233,6 +233,7 @@ double return_error(const fs::path& dir, double tolerance) {
   const auto summary = nlohmann::json::parse(in);
   EXPECT_EQ(summary.at("contact_onsets").get<int>(), 0) << "the pairs touched: not a contact-free test";
   EXPECT_NEAR(summary.at("strain").get<double>(), 8.0, 1e-9);
+  EXPECT_EQ(summary.at("shear_reversals_made"), nlohmann::json::array({4.0}));
   const auto traj = out / "trajectory.h5";
   const auto x = testing::read_all(traj, "/particles/all/position/value");
   const auto direction = testing::read_all(traj, "/observables/shear_direction/value");
@@ -306,6 +307,11 @@ TEST(ShearReversalRun, ResumedAcrossAReversalIsBitwiseIdentical) {
   EXPECT_EQ(direction[6], -1.0);
   EXPECT_EQ(direction[11], -1.0);  // 0.16
   EXPECT_EQ(direction[12], 1.0);
+  // The resumed run's summary lists the reversals made, as the uninterrupted one does.
+  for (const char* run : {"whole", "part"}) {
+    std::ifstream summary_file(dir / run / "summary.json");
+    EXPECT_EQ(nlohmann::json::parse(summary_file).at("shear_reversals_made"), nlohmann::json::array({0.1, 0.16})) << run;
+  }
 
   // analyze's rheology.csv: one row per frame after frame 0, with that frame's strain and
   // sense, and the mean of its η_r is analysis.json's.

@@ -1,5 +1,6 @@
 #include "lubdyn/simulation/run_summary.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 #include "lubdyn/physics/stress.hpp"
@@ -9,6 +10,14 @@
 namespace lubdyn::simulation {
 namespace {
 nlohmann::json rheology_json(const std::vector<double>& integral, double strain);
+
+/// The strains of run.shear_reversals at which the flow was reversed (all of them once the run
+/// has finished; the checkpoint carries the count across a resume).
+nlohmann::json made_reversals(const io::RunConfig& config, const io::RunProgress& progress) {
+  const auto& listed = config.run.shear_reversals;
+  const auto made = static_cast<std::size_t>(std::clamp<std::int64_t>(progress.reversals_done, 0, static_cast<std::int64_t>(listed.size())));
+  return std::vector<double>(listed.begin(), listed.begin() + static_cast<std::ptrdiff_t>(made));
+}
 }  // namespace
 
 nlohmann::json run_summary(const RunSummaryInputs& in) {
@@ -52,6 +61,7 @@ nlohmann::json run_summary(const RunSummaryInputs& in) {
       {"initial_min_gap", in.start.initial_min_gap},
       {"min_gap_production", io::finite_or_null(progress.min_gap_production)},
       {"segments", progress.segments},
+      {"shear_reversals_made", made_reversals(config, progress)},
       {"wall_seconds", in.total_wall},
       {"strain_per_second", simulated / in.total_wall},
       {"seconds_per_strain", in.total_wall / simulated},
