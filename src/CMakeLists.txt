@@ -50,6 +50,8 @@ add_library(lubdyn_core
 target_include_directories(lubdyn_core PUBLIC
   ${PROJECT_SOURCE_DIR}/include ${PROJECT_BINARY_DIR}/generated)
 target_compile_options(lubdyn_core PRIVATE ${LUBDYN_WARNINGS})
+# The heavy headers most sources include, compiled once (the build's largest cost on 2 cores).
+target_precompile_headers(lubdyn_core PRIVATE <nlohmann/json.hpp> <Eigen/Core> <Eigen/Geometry> <vector> <string>)
 if(LUBDYN_TRACE_CG)
   target_compile_definitions(lubdyn_core PRIVATE LUBDYN_TRACE_CG=1)
 endif()

@@ -25,6 +25,7 @@ add_executable(lubdyn_unit_tests
   test_reliability.cpp
 )
 target_compile_options(lubdyn_unit_tests PRIVATE ${LUBDYN_WARNINGS})
+target_precompile_headers(lubdyn_unit_tests PRIVATE <gtest/gtest.h> <nlohmann/json.hpp> <Eigen/Core> <Eigen/Geometry> <vector> <string>)
 target_compile_definitions(lubdyn_unit_tests PRIVATE LUBDYN_EXECUTABLE="$<TARGET_FILE:lubdyn>"
   LUBDYN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_link_libraries(lubdyn_unit_tests PRIVATE lubdyn_core GTest::gtest_main hdf5::hdf5 SuiteSparse::cholmod)
