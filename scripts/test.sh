@@ -3,7 +3,7 @@
 # suite (everything but the `validation` label), then the same unit tests built with
 # AddressSanitizer + UndefinedBehaviorSanitizer (clang) and a 30 s fuzzing run of the config
 # parser on the corpus in fuzz/corpus/config.
-#   bash scripts/test.sh                 # all of the above (~20 min on 2 cores from scratch)
+#   bash scripts/test.sh                 # all of the above (~21 min on 2 cores from scratch)
 #   bash scripts/test.sh --quick         # release build and default suite only
 #   bash scripts/test.sh -L validation   # the validation suite instead (ctest arguments)
 set -euo pipefail

@@ -1,6 +1,6 @@
-#include <algorithm>
 #include "lubdyn/io/campaign.hpp"
 
+#include <algorithm>
 #include <cstdio>
 #include <filesystem>
 #include <set>
