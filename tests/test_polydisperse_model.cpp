@@ -199,9 +199,9 @@ TEST(PolydisperseModel, PairBlocksAreThoseOfTheUnequalSpherePair) {
 }
 
 // CVODE's event functions for unequal spheres (§12) are zero where the pair touches, h =
-// ε(a_α + a_β), and where its lubrication ends, ξ = h_c, i.e. h = h_c (a_α + a_β)/2: at a
-// gap h between them both are negative, beyond both positive. The equal-sphere levels 2ε and
-// h_c would put the signs elsewhere (h_c (a_α + a_β)/2 = 0.9 here, against h_c = 0.5).
+// ε(a_α + a_β), and where its lubrication ends, ξ = h_c, i.e. h = h_c (a_α + a_β)/2. The
+// four gaps lie inside the contact, between the two levels (two of them) and beyond both; the
+// equal-sphere levels 2ε and h_c would give other values (h_c (a_α + a_β)/2 = 0.9 here, not 0.5).
 TEST(PolydisperseModel, EventsSitAtThePairsContactAndCutoffGaps) {
   const auto params = lubdyn::testing::paper_parameters(0.002, 0.5);
   const double a = 1.0, b = 2.6;
