@@ -8,6 +8,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <fstream>
 #include <sstream>
@@ -179,6 +180,53 @@ TEST(Campaign, CorruptResultFilesAreReportedNotReadAsMissing) {
   EXPECT_FALSE(io::read_result_json((dir / "runs" / "none.json").string()));
 }
 
+// Runs of two sizes: each species' D_yy and D_zz are averaged over the seeds like D_yy itself
+// (hand-computed means and standard errors of two made-up values), in both the JSON and the
+// CSV; a point without species has no such columns.
+TEST(Campaign, SpeciesDiffusivitiesGetColumnsOfTheirOwn) {
+  namespace fs = std::filesystem;
+  const auto dir = testing::scratch_directory("campaign-species");
+  const nlohmann::json manifest = {
+      {"campaign", "c.json"},
+      {"axes", {"contact.friction"}},
+      {"runs",
+       {{{"name", "a"}, {"point", "p"}, {"parameters", {{"contact.friction", 0}}}, {"seed", 1}},
+        {{"name", "b"}, {"point", "p"}, {"parameters", {{"contact.friction", 0}}}, {"seed", 2}}}}};
+  testing::write_text(dir / "manifest.json", manifest.dump());
+  const double small[] = {0.05, 0.07}, large[] = {0.03, 0.04};
+  for (int i = 0; i < 2; ++i) {
+    const fs::path run = dir / "runs" / (i == 0 ? "a" : "b");
+    fs::create_directories(run / "analysis");
+    testing::write_text(run / "summary.json", R"({"strain_per_second": 2.0})");
+    const nlohmann::json analysis = {
+        {"D_yy", 0.04},
+        {"species", {{"0", {{"D_yy", small[i]}, {"D_zz", 0.01}}}, {"1", {{"D_yy", large[i]}, {"D_zz", 0.02}}}}}};
+    testing::write_text(run / "analysis" / "analysis.json", analysis.dump());
+  }
+  const auto table = analysis::aggregate_campaign(dir.string());
+  const auto& p = table.at("points")[0];
+  EXPECT_NEAR(p.at("D_yy_species_0").get<double>(), 0.06, 1e-15);
+  EXPECT_NEAR(p.at("D_yy_species_0_stderr").get<double>(), 0.01, 1e-15);  // |0.07 - 0.05| / 2
+  EXPECT_NEAR(p.at("D_yy_species_1").get<double>(), 0.035, 1e-15);
+  EXPECT_NEAR(p.at("D_yy_species_1_stderr").get<double>(), 0.005, 1e-15);
+  EXPECT_NEAR(p.at("D_zz_species_1").get<double>(), 0.02, 1e-15);
+  const std::string csv = read_text(dir / "campaign.csv");
+  const std::string header = csv.substr(0, csv.find('\n'));
+  for (const char* column : {",D_yy_species_0,D_yy_species_0_stderr", ",D_zz_species_1,D_zz_species_1_stderr"})
+    EXPECT_NE(header.find(column), std::string::npos) << header;
+  // The CSV's cell under D_yy_species_0 holds the same mean.
+  auto cells = [](const std::string& line) {
+    std::vector<std::string> out;
+    std::istringstream in(line);
+    for (std::string cell; std::getline(in, cell, ',');) out.push_back(cell);
+    return out;
+  };
+  const auto names = cells(header), row = cells(csv.substr(header.size() + 1));
+  const auto at = std::find(names.begin(), names.end(), "D_yy_species_0") - names.begin();
+  ASSERT_LT(static_cast<std::size_t>(at), row.size()) << csv;
+  EXPECT_NEAR(std::stod(row[at]), 0.06, 1e-15);
+}
+
 TEST_F(CampaignCli, RunsAggregatesAndRerunsNothing) {
   const auto dir = testing::scratch_directory("campaign-run");
   const fs::path file = fs::path(LUBDYN_SOURCE_DIR) / "configs" / "campaigns" / "smoke.json";
@@ -189,6 +237,7 @@ TEST_F(CampaignCli, RunsAggregatesAndRerunsNothing) {
   for (const auto& p : table["points"]) {
     EXPECT_EQ(p["finished"], 2);
     EXPECT_FALSE(p["D_yy_stderr"].is_null());  // standard error over the 2 seeds
+    EXPECT_FALSE(p.contains("D_yy_species_0"));  // one size: no species columns
     // The rheology from each run's stress series (analyze), aggregated the same way; the
     // particles add to the solvent's viscosity.
     ASSERT_TRUE(p["eta_r"].is_number()) << p.dump();

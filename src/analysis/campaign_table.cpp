@@ -3,6 +3,7 @@
 #include <filesystem>
 #include <fstream>
 #include <map>
+#include <set>
 
 #include "lubdyn/analysis/diffusion.hpp"
 #include "lubdyn/io/output_files.hpp"
@@ -48,6 +49,7 @@ nlohmann::json aggregate_campaign(const std::string& dir) {
   std::map<std::string, Point> points;
   std::vector<std::string> order;
   nlohmann::json failed = nlohmann::json::array();
+  std::set<std::string> species_keys;
   for (const auto& run : manifest->at("runs")) {
     const std::string name = run.at("name"), point = run.at("point");
     if (!points.count(point)) order.push_back(point);
@@ -75,11 +77,21 @@ nlohmann::json aggregate_campaign(const std::string& dir) {
       if (analysis->contains(key) && analysis->at(key).is_number()) p.values[key].push_back(analysis->at(key).get<double>());
     for (const char* key : kSummaryKeys)
       if (summary->contains(key) && summary->at(key).is_number()) p.values[key].push_back(summary->at(key).get<double>());
+    // Runs of several sizes (docs/model.md §12): each species' D_yy and D_zz as columns of their own.
+    if (analysis->contains("species") && analysis->at("species").is_object())
+      for (const auto& [species, d] : analysis->at("species").items())
+        for (const char* key : {"D_yy", "D_zz"})
+          if (d.contains(key) && d.at(key).is_number()) {
+            const std::string column = std::string(key) + "_species_" + species;
+            p.values[column].push_back(d.at(key).get<double>());
+            species_keys.insert(column);
+          }
   }
 
   nlohmann::json rows = nlohmann::json::array();
   std::vector<std::string> value_keys(std::begin(kAnalysisKeys), std::end(kAnalysisKeys));
   value_keys.insert(value_keys.end(), std::begin(kSummaryKeys), std::end(kSummaryKeys));
+  value_keys.insert(value_keys.end(), species_keys.begin(), species_keys.end());
   for (const auto& name : order) {
     const Point& p = points.at(name);
     nlohmann::json row = {{"point", name}, {"parameters", p.parameters}, {"seeds", p.seeds.size()}, {"finished", p.finished}};
