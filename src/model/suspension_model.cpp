@@ -180,8 +180,9 @@ double SuspensionModel::visit_pair_terms(std::size_t k, double strain, const dou
   } else if (lubricated) {
     const double xi_used = gap_guard_.effective_gap(xi);
     if (record) *record = {normal, g.distance, xi_used, 0.0, 0.0, true};
-    sink.lubrication(physics::lubrication_resistance(normal, xi_used, radii),
-                     physics::lubrication_strain_forces(normal, xi_used, radii, strain_rate_), xi_used,
+    const physics::PairLubricationScalars scalars = physics::lubrication_scalars(xi_used, radii);
+    sink.lubrication(physics::lubrication_resistance(normal, scalars),
+                     physics::lubrication_strain_forces(normal, scalars, strain_rate_), xi_used,
                      gap_guard_.floored(xi));
   }
   if (touching) {

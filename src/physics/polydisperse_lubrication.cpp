@@ -66,7 +66,10 @@ PairLubricationScalars lubrication_scalars(double xi, const PairRadii& radii) {
 }
 
 LubricationBlocks lubrication_resistance(const Vec3& n, double xi, const PairRadii& radii) {
-  const PairLubricationScalars s = lubrication_scalars(xi, radii);
+  return lubrication_resistance(n, lubrication_scalars(xi, radii));
+}
+
+LubricationBlocks lubrication_resistance(const Vec3& n, const PairLubricationScalars& s) {
   const Mat3 nn = n * n.transpose();
   const Mat3 p = Mat3::Identity() - nn;
   const Mat3 cross = cross_right(n);
@@ -92,8 +95,12 @@ Eigen::Matrix<double, 12, 12> lubrication_resistance_dense(const Vec3& n, double
 
 Eigen::Matrix<double, 12, 1> lubrication_strain_forces(const Vec3& n, double xi, const PairRadii& radii,
                                                        const Mat3& E) {
+  return lubrication_strain_forces(n, lubrication_scalars(xi, radii), E);
+}
+
+Eigen::Matrix<double, 12, 1> lubrication_strain_forces(const Vec3& n, const PairLubricationScalars& s,
+                                                       const Mat3& E) {
   // G̃^(γδ) and H̃^(γδ) carry the scalars of δγ (A9, A10): the force on α sums αα and βα.
-  const PairLubricationScalars s = lubrication_scalars(xi, radii);
   const Vec3 en = E * n;
   const double nen = n.dot(en);
   const Vec3 pen = en - nen * n, nxen = n.cross(en);

@@ -33,12 +33,16 @@ PairLubricationScalars lubrication_scalars(double xi, const PairRadii& radii);
 /// R_αβ of unequal spheres at scaled gap ξ along n (from α to β): the blocks of
 /// lubrication_resistance, with (F_α, T_α, F_β, T_β) rows and (Ũ_α, Ω̃_α, Ũ_β, Ω̃_β) columns.
 LubricationBlocks lubrication_resistance(const Vec3& n, double xi, const PairRadii& radii);
+/// The same from scalars already evaluated (a pair's assembly needs them for the strain forces too).
+LubricationBlocks lubrication_resistance(const Vec3& n, const PairLubricationScalars& s);
 Eigen::Matrix<double, 12, 12> lubrication_resistance_dense(const Vec3& n, double xi, const PairRadii& radii);
 
 /// R̂_αβ : E of unequal spheres (A9, A10 with the §12 scalars):
 /// F_α = (X^G_αα + X^G_βα)(n·E·n) n + 2(Y^G_αα + Y^G_βα) P·E·n, T_α = 2(Y^H_αα + Y^H_βα) n × (E·n),
 /// and for β the same with αα, βα → ββ, αβ.
 Eigen::Matrix<double, 12, 1> lubrication_strain_forces(const Vec3& n, double xi, const PairRadii& radii,
+                                                       const Mat3& E);
+Eigen::Matrix<double, 12, 1> lubrication_strain_forces(const Vec3& n, const PairLubricationScalars& s,
                                                        const Mat3& E);
 
 /// The lubrication stresslet of a pair of unequal spheres, both together (docs/model.md §11–12),
