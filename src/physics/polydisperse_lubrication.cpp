@@ -6,23 +6,36 @@
 namespace lubdyn::physics {
 namespace {
 
-/// Row α's singular coefficients at λ = a_β/a_α without unit factors (docs/model.md §12):
-/// X terms multiply 1/ξ, Y terms ln(1/ξ).
-struct RowCoefficients {
-  double xa11, ya11, yb11, yc11, yc12, xg11, yg11, yh11, yh12;
+/// One row's scalars of the table of docs/model.md §12: sphere γ of radius a at λ = a_δ/a_γ,
+/// with γ's unit factors (a, (2/3)a², (4/3)a³) and the gap functions (X terms 1/ξ, Y terms
+/// ln(1/ξ)). `self` is the γγ entry; A, B and G have −self as γδ entry, C and H their own
+/// `partner` entry. sign = −1 for row β: B and G change sign with n (the pair seen from β).
+struct RowScalars {
+  double xa, ya, yb, yc_self, yc_partner, xg, yg, yh_self, yh_partner;
 };
 
-RowCoefficients row_coefficients(double l) {
+RowScalars row_scalars(double a, double l, double x, double log_gap, double sign) {
   const double p1 = 1.0 + l, p2 = p1 * p1, p3 = p2 * p1;
-  return {2.0 * l * l / p3,
-          4.0 * l * (2.0 + l + 2.0 * l * l) / (15.0 * p3),
-          -l * (4.0 + l) / (5.0 * p2),
-          2.0 * l / (5.0 * p1),
-          l * l / (10.0 * p1),
-          3.0 * l * l / p3,
-          l * (4.0 - l + 7.0 * l * l) / (10.0 * p3),
-          l * (2.0 - l) / (10.0 * p2),
-          l * l * (1.0 + 7.0 * l) / (20.0 * p2)};
+  const double unit2 = (2.0 / 3.0) * a * a, unit3 = (4.0 / 3.0) * a * a * a;
+  return {a * (2.0 * l * l / p3) * x,
+          a * (4.0 * l * (2.0 + l + 2.0 * l * l) / (15.0 * p3)) * log_gap,
+          sign * (unit2 * (-l * (4.0 + l) / (5.0 * p2)) * log_gap),
+          unit3 * (2.0 * l / (5.0 * p1)) * log_gap,
+          unit3 * (l * l / (10.0 * p1)) * log_gap,
+          sign * (unit2 * (3.0 * l * l / p3) * x),
+          sign * (unit2 * (l * (4.0 - l + 7.0 * l * l) / (10.0 * p3)) * log_gap),
+          unit3 * (l * (2.0 - l) / (10.0 * p2)) * log_gap,
+          unit3 * (l * l * (1.0 + 7.0 * l) / (20.0 * p2)) * log_gap};
+}
+
+/// Row γ's X^M and Y^M of docs/model.md §12 (the stresslet's own scalars, αα and αβ summed):
+/// unit factor (10/9)a³, and no sign change for row β.
+std::pair<double, double> row_stresslet_scalars(double a, double l, double x, double log_gap) {
+  const double p1 = 1.0 + l, p3 = p1 * p1 * p1, unit = (10.0 / 9.0) * a * a * a;
+  const double xm = unit * (6.0 * l * l / (5.0 * p3) + 6.0 * l * l * l / (5.0 * p3)) * x;
+  const double ym = unit * (6.0 * l * (1.0 - l + 4.0 * l * l) / (25.0 * p3) +
+                            3.0 * l * l * (7.0 - 10.0 * l + 7.0 * l * l) / (50.0 * p3)) * log_gap;
+  return {xm, ym};
 }
 
 }  // namespace
@@ -30,39 +43,15 @@ RowCoefficients row_coefficients(double l) {
 PairLubricationScalars lubrication_scalars(double xi, const PairRadii& radii) {
   const double x = 1.0 / xi, log_gap = std::log(1.0 / xi);
   const double a = radii.alpha, b = radii.beta;
-  // Row α at λ with a_α's unit factors; row β the same functions at 1/λ with a_β's, B and G
-  // changing sign (the pair seen from β: n reversed).
-  const RowCoefficients ca = row_coefficients(b / a), cb = row_coefficients(a / b);
-  PairLubricationScalars s{};
-  s.XA11 = a * ca.xa11 * x;
-  s.XA12 = -s.XA11;
-  s.XA22 = b * cb.xa11 * x;
-  s.XA21 = -s.XA22;
-  s.YA11 = a * ca.ya11 * log_gap;
-  s.YA12 = -s.YA11;
-  s.YA22 = b * cb.ya11 * log_gap;
-  s.YA21 = -s.YA22;
-  s.YB11 = (2.0 / 3.0) * a * a * ca.yb11 * log_gap;
-  s.YB12 = -s.YB11;
-  s.YB22 = -(2.0 / 3.0) * b * b * cb.yb11 * log_gap;
-  s.YB21 = -s.YB22;
-  s.YC11 = (4.0 / 3.0) * a * a * a * ca.yc11 * log_gap;
-  s.YC12 = (4.0 / 3.0) * a * a * a * ca.yc12 * log_gap;
-  s.YC22 = (4.0 / 3.0) * b * b * b * cb.yc11 * log_gap;
-  s.YC21 = (4.0 / 3.0) * b * b * b * cb.yc12 * log_gap;
-  s.XG11 = (2.0 / 3.0) * a * a * ca.xg11 * x;
-  s.XG12 = -s.XG11;
-  s.XG22 = -(2.0 / 3.0) * b * b * cb.xg11 * x;
-  s.XG21 = -s.XG22;
-  s.YG11 = (2.0 / 3.0) * a * a * ca.yg11 * log_gap;
-  s.YG12 = -s.YG11;
-  s.YG22 = -(2.0 / 3.0) * b * b * cb.yg11 * log_gap;
-  s.YG21 = -s.YG22;
-  s.YH11 = (4.0 / 3.0) * a * a * a * ca.yh11 * log_gap;
-  s.YH12 = (4.0 / 3.0) * a * a * a * ca.yh12 * log_gap;
-  s.YH22 = (4.0 / 3.0) * b * b * b * cb.yh11 * log_gap;
-  s.YH21 = (4.0 / 3.0) * b * b * b * cb.yh12 * log_gap;
-  return s;
+  const RowScalars ra = row_scalars(a, b / a, x, log_gap, 1.0), rb = row_scalars(b, a / b, x, log_gap, -1.0);
+  // Index 11 = αα, 12 = αβ (row α), 22 = ββ, 21 = βα (row β).
+  return {.XA11 = ra.xa, .XA12 = -ra.xa, .XA21 = -rb.xa, .XA22 = rb.xa,
+          .YA11 = ra.ya, .YA12 = -ra.ya, .YA21 = -rb.ya, .YA22 = rb.ya,
+          .YB11 = ra.yb, .YB12 = -ra.yb, .YB21 = -rb.yb, .YB22 = rb.yb,
+          .YC11 = ra.yc_self, .YC12 = ra.yc_partner, .YC21 = rb.yc_partner, .YC22 = rb.yc_self,
+          .XG11 = ra.xg, .XG12 = -ra.xg, .XG21 = -rb.xg, .XG22 = rb.xg,
+          .YG11 = ra.yg, .YG12 = -ra.yg, .YG21 = -rb.yg, .YG22 = rb.yg,
+          .YH11 = ra.yh_self, .YH12 = ra.yh_partner, .YH21 = rb.yh_partner, .YH22 = rb.yh_self};
 }
 
 LubricationBlocks lubrication_resistance(const Vec3& n, double xi, const PairRadii& radii) {
@@ -113,16 +102,8 @@ Eigen::Matrix<double, 12, 1> lubrication_strain_forces(const Vec3& n, const Pair
 Mat3 lubrication_stresslet(const Vec3& n, double xi, const PairRadii& radii, const Mat3& E,
                            const Eigen::Matrix<double, 12, 1>& u) {
   const double x = 1.0 / xi, log_gap = std::log(1.0 / xi);
-  // X^M and Y^M of both rows (docs/model.md §12): unit factor (10/9)a³, no sign change for β.
-  const auto m_sums = [&](double a, double l) {
-    const double p1 = 1.0 + l, p3 = p1 * p1 * p1, unit = (10.0 / 9.0) * a * a * a;
-    const double xm = unit * (6.0 * l * l / (5.0 * p3) + 6.0 * l * l * l / (5.0 * p3)) * x;
-    const double ym = unit * (6.0 * l * (1.0 - l + 4.0 * l * l) / (25.0 * p3) +
-                              3.0 * l * l * (7.0 - 10.0 * l + 7.0 * l * l) / (50.0 * p3)) * log_gap;
-    return std::pair{xm, ym};
-  };
-  const auto [xm_a, ym_a] = m_sums(radii.alpha, radii.lambda());
-  const auto [xm_b, ym_b] = m_sums(radii.beta, 1.0 / radii.lambda());
+  const auto [xm_a, ym_a] = row_stresslet_scalars(radii.alpha, radii.lambda(), x, log_gap);
+  const auto [xm_b, ym_b] = row_stresslet_scalars(radii.beta, 1.0 / radii.lambda(), x, log_gap);
   const Mat3 nn = n * n.transpose();
   const Vec3 en = E * n;
   const double nen = n.dot(en);
