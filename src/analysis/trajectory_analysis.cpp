@@ -277,6 +277,7 @@ RunAnalysis analyze_trajectory(const io::H5mdReader& reader, const AnalysisOptio
   }
   if (const auto stress = reader.observable_tensor("stress")) {
     std::vector<std::array<double, 4>> per_frame;
+    const auto direction = reader.observable("shear_direction");
     for (std::int64_t k = std::max<std::int64_t>(first, 1); 9 * (k + 1) <= static_cast<std::int64_t>(stress->size()); ++k) {
       Mat3 s;
       for (int i = 0; i < 3; ++i)
@@ -284,13 +285,10 @@ RunAnalysis analyze_trajectory(const io::H5mdReader& reader, const AnalysisOptio
       const physics::Rheology rh = physics::rheology_of(s);
       per_frame.push_back({rh.relative_viscosity, rh.first_normal_stress, rh.second_normal_stress, rh.particle_pressure});
       r.frame_rheology_strain.push_back(all_times[static_cast<std::size_t>(k)]);
+      const auto frame = static_cast<std::size_t>(k);
+      r.frame_shear_direction.push_back(direction && frame < direction->size() ? (*direction)[frame] : 1.0);
     }
     r.frame_rheology = per_frame;
-    const auto direction = reader.observable("shear_direction");
-    for (std::size_t q = 0; q < per_frame.size(); ++q) {
-      const std::size_t k = static_cast<std::size_t>(std::max<std::int64_t>(first, 1)) + q;
-      r.frame_shear_direction.push_back(direction && k < direction->size() ? (*direction)[k] : 1.0);
-    }
     auto mean_of_range = [&](std::size_t from, std::size_t to) {
       std::array<double, 4> m{};
       for (std::size_t k = from; k < to; ++k)
