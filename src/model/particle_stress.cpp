@@ -27,9 +27,8 @@ StressComponents SuspensionModel::stresslet_sums(double strain, const double* x)
   const Mat3& E = strain_rate_;
   StressComponents s;
   s.einstein = radius_cubes_ * physics::einstein_stresslet(E);  // (10/9)a³ E∞ per sphere (§11–12)
-  // The stresslet of physics::lubrication_stresslet written as S = a nn + sym(n, v), from the
-  // geometry the assembly kept: a few dozen flops a pair, so that the stress at every step
-  // stays a small part of it (tests/test_stress.cpp checks it against the solve's power balance).
+  // Each pair's stresslet from the geometry, gap and ln(1/h) the assembly kept
+  // (tests/test_stress.cpp checks the sum against the solve's power balance).
   Mat3 hydrodynamic = Mat3::Zero(), normal = Mat3::Zero();
   const auto& pairs = neighbours_.pairs();
   for (std::size_t k = 0; k < pairs.size() && k < stress_terms_.size(); ++k) {
@@ -43,11 +42,7 @@ StressComponents SuspensionModel::stresslet_sums(double strain, const double* x)
     } else if (t.lubricated) {
       const Vec3 relative = solution_.segment<3>(6 * pairs[k].i) - solution_.segment<3>(6 * pairs[k].j);  // ΔŨ
       const Vec3 spin = solution_.segment<3>(6 * pairs[k].i + 3) + solution_.segment<3>(6 * pairs[k].j + 3);  // w
-      const Vec3 En = E * n;
-      const double nEn = n.dot(En), nU = n.dot(relative), h = t.lubrication_gap, log_gap = t.log_gap;
-      const double a = (nEn - 0.5 * nU) / h + log_gap * (nU - 2.0 * nEn) / 3.0;
-      const Vec3 v = (log_gap / 3.0) * (2.0 * En - relative - spin.cross(n));
-      hydrodynamic.noalias() += a * (n * n.transpose()) + 0.5 * (n * v.transpose() + v * n.transpose());
+      hydrodynamic.noalias() += physics::lubrication_stresslet(n, t.lubrication_gap, t.log_gap, E, relative, spin);
     }
     // Hertz on β: +|F_n| n; its stresslet −sym(r, F_β) = −|F_n| distance nn.
     if (t.hertz > 0.0) normal.noalias() -= (t.hertz * t.distance) * (n * n.transpose());

@@ -17,6 +17,18 @@ inline Mat3 einstein_stresslet(const Mat3& E) { return (10.0 / 9.0) * E; }
 /// strain forces (S_U : E = −u · R̂:E), its E part the leading X^M, Y^M terms.
 Mat3 lubrication_stresslet(const Vec3& n, double h, const Mat3& E, const Eigen::Matrix<double, 12, 1>& u);
 
+/// The same stresslet from ΔŨ = Ũ_α − Ũ_β, w = Ω̃_α + Ω̃_β and ln(1/h) already known, written as
+/// S = c nn + sym(n, v): a few dozen flops, so that the model's stress at every step stays a
+/// small part of the step (inline: called once per lubricated pair).
+inline Mat3 lubrication_stresslet(const Vec3& n, double h, double log_gap, const Mat3& E, const Vec3& relative,
+                                  const Vec3& spin) {
+  const Vec3 En = E * n;
+  const double nEn = n.dot(En), nU = n.dot(relative);
+  const double c = (nEn - 0.5 * nU) / h + log_gap * (nU - 2.0 * nEn) / 3.0;
+  const Vec3 v = (log_gap / 3.0) * (2.0 * En - relative - spin.cross(n));
+  return c * (n * n.transpose()) + 0.5 * (n * v.transpose() + v * n.transpose());
+}
+
 /// A contact's stresslet −sym(r_αβ, F_β), F_β the force on β from α (Hertz along +n for a
 /// repulsive contact, friction −k_t ξ): repulsion gives a positive particle pressure.
 inline Mat3 contact_stresslet(const Vec3& separation, const Vec3& force_on_beta) {
