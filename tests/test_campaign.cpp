@@ -150,19 +150,23 @@ class CampaignCli : public ::testing::Test {
   }
 };
 
-// configs/campaigns/smoke.json itself (2 friction values × 2 seeds).
-// A run whose summary.json exists but is not JSON is reported as corrupt (not as a run not
-// yet done, which a re-run would silently redo or skip); the intact run is aggregated.
-TEST(Campaign, CorruptResultFilesAreReportedNotReadAsMissing) {
-  namespace fs = std::filesystem;
-  const auto dir = testing::scratch_directory("campaign-corrupt");
+// A campaign directory's manifest.json of one state point (friction 0) run as seeds 1 and 2
+// under the names `first` and `second`, for the aggregation tests.
+void write_two_seed_manifest(const fs::path& dir, const char* first, const char* second) {
   const nlohmann::json manifest = {
       {"campaign", "c.json"},
       {"axes", {"contact.friction"}},
       {"runs",
-       {{{"name", "good"}, {"point", "p"}, {"parameters", {{"contact.friction", 0}}}, {"seed", 1}},
-        {{"name", "bad"}, {"point", "p"}, {"parameters", {{"contact.friction", 0}}}, {"seed", 2}}}}};
+       {{{"name", first}, {"point", "p"}, {"parameters", {{"contact.friction", 0}}}, {"seed", 1}},
+        {{"name", second}, {"point", "p"}, {"parameters", {{"contact.friction", 0}}}, {"seed", 2}}}}};
   testing::write_text(dir / "manifest.json", manifest.dump());
+}
+
+// A run whose summary.json exists but is not JSON is reported as corrupt (not as a run not
+// yet done, which a re-run would silently redo or skip); the intact run is aggregated.
+TEST(Campaign, CorruptResultFilesAreReportedNotReadAsMissing) {
+  const auto dir = testing::scratch_directory("campaign-corrupt");
+  write_two_seed_manifest(dir, "good", "bad");
   for (const char* run : {"good", "bad"}) fs::create_directories(dir / "runs" / run / "analysis");
   testing::write_text(dir / "runs" / "good" / "summary.json", R"({"strain_per_second": 2.0})");
   testing::write_text(dir / "runs" / "good" / "analysis" / "analysis.json", R"({"D_yy": 0.04})");
@@ -184,15 +188,8 @@ TEST(Campaign, CorruptResultFilesAreReportedNotReadAsMissing) {
 // (hand-computed means and standard errors of two made-up values), in both the JSON and the
 // CSV; a point without species has no such columns.
 TEST(Campaign, SpeciesDiffusivitiesGetColumnsOfTheirOwn) {
-  namespace fs = std::filesystem;
   const auto dir = testing::scratch_directory("campaign-species");
-  const nlohmann::json manifest = {
-      {"campaign", "c.json"},
-      {"axes", {"contact.friction"}},
-      {"runs",
-       {{{"name", "a"}, {"point", "p"}, {"parameters", {{"contact.friction", 0}}}, {"seed", 1}},
-        {{"name", "b"}, {"point", "p"}, {"parameters", {{"contact.friction", 0}}}, {"seed", 2}}}}};
-  testing::write_text(dir / "manifest.json", manifest.dump());
+  write_two_seed_manifest(dir, "a", "b");
   const double small[] = {0.05, 0.07}, large[] = {0.03, 0.04};
   for (int i = 0; i < 2; ++i) {
     const fs::path run = dir / "runs" / (i == 0 ? "a" : "b");
@@ -227,6 +224,7 @@ TEST(Campaign, SpeciesDiffusivitiesGetColumnsOfTheirOwn) {
   EXPECT_NEAR(std::stod(row[at]), 0.06, 1e-15);
 }
 
+// configs/campaigns/smoke.json itself (2 friction values × 2 seeds).
 TEST_F(CampaignCli, RunsAggregatesAndRerunsNothing) {
   const auto dir = testing::scratch_directory("campaign-run");
   const fs::path file = fs::path(LUBDYN_SOURCE_DIR) / "configs" / "campaigns" / "smoke.json";
