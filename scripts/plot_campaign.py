@@ -26,6 +26,8 @@ if not axes:
     raise SystemExit("campaign has no swept keys: nothing to plot against")
 x_key = args.x or axes[0]
 others = [a for a in axes if a != x_key]
+finished = sum(p.get("finished", 0) for p in campaign["points"])
+planned = sum(p.get("seeds", 0) for p in campaign["points"])
 written = []
 for key, label in LABELS.items():
     lines = defaultdict(list)
@@ -43,6 +45,8 @@ for key, label in LABELS.items():
                     capsize=3, label=", ".join(f"{o.split('.')[-1]} = {v}" for o, v in group) or None)
     ax.set_xlabel(x_key.split(".")[-1])
     ax.set_ylabel(label)
+    if finished < planned:  # a table of the runs finished so far (aggregate_committed.sh)
+        ax.set_title(f"provisional: {finished} of {planned} runs finished", fontsize=9)
     if others:
         ax.legend(fontsize=7)
     fig.tight_layout()

@@ -1,0 +1,33 @@
+#!/usr/bin/env bash
+# The table of the runs committed so far, while a campaign is still running: DEST/campaign.csv
+# and DEST/campaign.json exactly as `lubdyn campaign aggregate` writes them from DEST/runs/
+# (the small outputs collect.sh copied), with each point's `finished` count and every run
+# not yet there listed under `failed` ("not run").
+# Usage: bash validation/paper/aggregate_committed.sh CAMPAIGN.json DEST [LUBDYN]
+#   e.g. bash validation/paper/aggregate_committed.sh configs/campaigns/fig9a.json validation/paper/fig9a
+set -euo pipefail
+campaign="${1:?campaign file}"
+dest="${2:?destination folder, holding runs/NAME/summary.json and analysis.json}"
+lubdyn="${3:-build/src/lubdyn}"
+tmp="$(mktemp -d)"
+trap 'rm -rf "$tmp"' EXIT
+"$lubdyn" campaign expand "$campaign" --out "$tmp" > /dev/null 2>&1
+placed=0
+for run in "$dest"/runs/*/; do
+  [ -d "$run" ] || continue
+  name="$(basename "$run")"
+  if [ ! -f "$tmp/configs/$name.json" ]; then
+    echo "aggregate_committed: $dest/runs/$name is not a run of $campaign" >&2
+    exit 1
+  fi
+  mkdir -p "$tmp/runs/$name/analysis"
+  cp "$run/summary.json" "$tmp/runs/$name/summary.json"
+  cp "$run/analysis.json" "$tmp/runs/$name/analysis/analysis.json"
+  placed=$((placed + 1))
+done
+status=0
+"$lubdyn" campaign aggregate "$tmp" > /dev/null 2> "$tmp/aggregate.log" || status=$?
+# 3: some runs are not finished, which is what this table is for.
+[ "$status" -eq 0 ] || [ "$status" -eq 3 ] || { cat "$tmp/aggregate.log" >&2; exit "$status"; }
+cp "$tmp/campaign.csv" "$tmp/campaign.json" "$dest/"
+echo "aggregate_committed: $placed finished runs into $dest/campaign.csv"
