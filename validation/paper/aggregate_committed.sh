@@ -12,6 +12,16 @@ lubdyn="${3:-build/src/lubdyn}"
 tmp="$(mktemp -d)"
 trap 'rm -rf "$tmp"' EXIT
 "$lubdyn" campaign expand "$campaign" --out "$tmp" > /dev/null 2>&1
+# The manifest names the campaign by its absolute path; the committed table names it as given.
+/usr/bin/python3 - "$tmp/manifest.json" "$campaign" <<'PY'
+import json, sys
+path, campaign = sys.argv[1:]
+with open(path) as f:
+    manifest = json.load(f)
+manifest["campaign"] = campaign
+with open(path, "w") as f:
+    json.dump(manifest, f)
+PY
 placed=0
 for run in "$dest"/runs/*/; do
   [ -d "$run" ] || continue
