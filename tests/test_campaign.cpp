@@ -42,7 +42,7 @@ std::string read_text(const fs::path& p) {
   return s.str();
 }
 
-/// campaign.csv without the timing columns (strain_per_second differs between runs).
+/// campaign.csv without the timing columns (strain_per_second and cpu_seconds differ between runs).
 std::string table_without_timing(const fs::path& csv) {
   std::istringstream in(read_text(csv));
   std::string line, out;
@@ -55,7 +55,7 @@ std::string table_without_timing(const fs::path& csv) {
     while (std::getline(row, cell, ',')) cells.push_back(cell);
     if (line.back() == ',') cells.push_back("");
     if (header) {
-      for (const auto& c : cells) keep.push_back(c.rfind("strain_per_second", 0) != 0);
+      for (const auto& c : cells) keep.push_back(c.rfind("strain_per_second", 0) != 0 && c.rfind("cpu_seconds", 0) != 0);
       header = false;
     }
     for (std::size_t k = 0; k < cells.size(); ++k)

@@ -24,6 +24,7 @@
 
 #include "cli_helpers.hpp"
 #include "h5_helpers.hpp"
+#include "lubdyn/io/run_checkpoint_meta.hpp"
 
 extern char** environ;
 
@@ -173,6 +174,27 @@ TEST_F(Restart, SigkillThenResumeIsBitwiseIdentical) {
   EXPECT_EQ(j1.at("mobility_solves"), j2.at("mobility_solves"));
   EXPECT_EQ(j1.at("contacts_per_particle_mean"), j2.at("contacts_per_particle_mean"));
   EXPECT_EQ(j2.at("segments").get<int>(), 2);
+  EXPECT_GT(j2.at("cpu_seconds").get<double>(), 0.0);  // both segments' CPU time
+}
+
+// CPU seconds add up over segments as wall seconds do, so that a resumed run's summary counts
+// all of them; a checkpoint written before lubdyn counted them leaves the total unknown (null
+// from then on), not a silent undercount.
+TEST(CheckpointMeta, CpuSecondsAddUpOverSegmentsOrStayUnknown) {
+  io::RunCheckpointMeta m;
+  m.config = {{"run", {{"strain", 1.0}}}};
+  m.progress.wall_before = 10.0;
+  m.progress.cpu_before = 7.0;
+  const nlohmann::json j = io::checkpoint_meta_json(m, 4.0, 3.0, "test");
+  EXPECT_DOUBLE_EQ(j.at("progress").at("cpu_seconds").get<double>(), 10.0);
+  const io::RunCheckpointMeta back = io::read_checkpoint_meta(j, "c.h5");
+  EXPECT_DOUBLE_EQ(back.progress.cpu_before, 10.0);
+  EXPECT_DOUBLE_EQ(back.progress.wall_before, 14.0);
+  nlohmann::json old = j;
+  old.at("progress").erase("cpu_seconds");
+  const io::RunCheckpointMeta from_old = io::read_checkpoint_meta(old, "c.h5");
+  EXPECT_TRUE(std::isnan(from_old.progress.cpu_before));
+  EXPECT_TRUE(io::checkpoint_meta_json(from_old, 1.0, 1.0, "test").at("progress").at("cpu_seconds").is_null());
 }
 
 // The near-contact CG reuses its preconditioner factor across steps; that factor is not in the

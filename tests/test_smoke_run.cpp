@@ -45,6 +45,11 @@ TEST(SmokeRun, HundredParticlesOneStrainUnit) {
   const auto& breakdown = summary.at("time_breakdown");
   const double wall = breakdown.at("segment_wall_seconds").get<double>();
   EXPECT_DOUBLE_EQ(wall, summary.at("wall_seconds").get<double>());  // a fresh run: one segment
+  // The run's cost in CPU seconds: some, and no more than its threads could spend in its wall
+  // time (1% and 10 ms for the two clocks' reading points).
+  const double cpu = summary.at("cpu_seconds").get<double>();
+  EXPECT_GT(cpu, 0.0);
+  EXPECT_LE(cpu, summary.at("threads").get<int>() * wall * 1.01 + 0.01);
   double parts = 0.0;
   // Every part does work in a run of 5000 steps with frames (a timer that is not wired in
   // reads 0 and fails here).

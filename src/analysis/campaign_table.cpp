@@ -15,7 +15,8 @@ namespace fs = std::filesystem;
 
 const char* const kAnalysisKeys[] = {"D_yy", "D_zz", "S_max", "N_c", "sigma2_Omega", "sigma2_Uy",
                                      "eta_r", "N1", "N2", "particle_pressure"};
-const char* const kSummaryKeys[] = {"strain_per_second", "steady_state_strain", "contacts_per_particle_mean"};
+const char* const kSummaryKeys[] = {"strain_per_second", "cpu_seconds", "steady_state_strain",
+                                    "contacts_per_particle_mean"};
 
 std::optional<nlohmann::json> read_json(const fs::path& p) { return io::read_result_json(p.string()); }
 

@@ -7,7 +7,8 @@
 
 namespace lubdyn::io {
 
-nlohmann::json checkpoint_meta_json(const RunCheckpointMeta& m, double segment_wall, const char* version) {
+nlohmann::json checkpoint_meta_json(const RunCheckpointMeta& m, double segment_wall, double segment_cpu,
+                                    const char* version) {
   const RunProgress& p = m.progress;
   const nlohmann::json progress = {
       {"steps", p.steps},
@@ -19,6 +20,7 @@ nlohmann::json checkpoint_meta_json(const RunCheckpointMeta& m, double segment_w
       {"min_gap_production", finite_or_null(p.min_gap_production)},
       {"next_checkpoint", p.next_checkpoint},
       {"wall_seconds", p.wall_before + segment_wall},
+      {"cpu_seconds", finite_or_null(p.cpu_before + segment_cpu)},
       {"segments", p.segments},
       {"reversals_done", p.reversals_done},
       {"stress_since_frame", p.stress_since_frame},
@@ -60,6 +62,9 @@ RunCheckpointMeta read_checkpoint_meta(const nlohmann::json& j, const std::strin
                                                                  : p.at("min_gap_production").get<double>();
     q.next_checkpoint = p.at("next_checkpoint").get<double>();
     q.wall_before = p.at("wall_seconds").get<double>();
+    // Absent before lubdyn counted CPU time, null once unknown: the total stays unknown.
+    q.cpu_before = p.contains("cpu_seconds") && p.at("cpu_seconds").is_number() ? p.at("cpu_seconds").get<double>()
+                                                                               : std::numeric_limits<double>::quiet_NaN();
     q.segments = p.at("segments").get<int>() + 1;
     q.reversals_done = p.value("reversals_done", std::int64_t{0});  // absent before reversals existed
     if (p.contains("stress_production")) {  // absent in checkpoints written before the stress

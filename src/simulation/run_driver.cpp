@@ -5,6 +5,7 @@
 #include <chrono>
 #include <cmath>
 #include <csignal>
+#include <ctime>
 #include <filesystem>
 #include <optional>
 
@@ -65,6 +66,7 @@ class RunDriver {
 
   nlohmann::json run() {
     const auto wall_start = std::chrono::steady_clock::now();
+    cpu_start_ = process_cpu_seconds();
     if (options_.resume)
       prepare_from_checkpoint();
     else
@@ -75,14 +77,23 @@ class RunDriver {
     loop(wall_start);
     const double wall = seconds_since(wall_start);
     const nlohmann::json breakdown = time_breakdown(wall);  // before the last checkpoint, as `wall`
-    write_checkpoint(wall);
-    return finish(wall, breakdown);
+    const double cpu = segment_cpu_seconds();
+    write_checkpoint(wall, cpu);
+    return finish(wall, cpu, breakdown);
   }
 
  private:
   static double seconds_since(std::chrono::steady_clock::time_point t) {
     return std::chrono::duration<double>(std::chrono::steady_clock::now() - t).count();
   }
+  /// CPU time of this process, all threads: a run's cost in core-seconds, which the wall
+  /// time overstates whenever other work shares the cores.
+  static double process_cpu_seconds() {
+    timespec t{};
+    clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
+    return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
+  }
+  double segment_cpu_seconds() const { return process_cpu_seconds() - cpu_start_; }
   std::string path(const char* name) const { return (fs::path(dir_) / name).string(); }
 
   void build(int particles, const std::vector<double>& positions, double strain) {
@@ -281,10 +292,10 @@ class RunDriver {
         // step, which the uninterrupted run does not.
         while (progress_.next_checkpoint <= progress_.strain + tolerance())
           progress_.next_checkpoint += config_.run.checkpoint_interval;
-        write_checkpoint(seconds_since(wall_start));
+        write_checkpoint(seconds_since(wall_start), segment_cpu_seconds());
       }
       if (const int signal = stop_signal.load()) {
-        write_checkpoint(seconds_since(wall_start));
+        write_checkpoint(seconds_since(wall_start), segment_cpu_seconds());
         throw Interrupted(signal, "stopped by signal " + std::to_string(signal) + " at strain " +
                                       std::to_string(progress_.strain) + " after writing " + path("checkpoint.h5") +
                                       " (continue with --resume)");
@@ -323,7 +334,7 @@ class RunDriver {
     std::string note = " (diagnostic in " + path("failure.json");
     try {
       io::write_json_atomically(path("failure.json"), diagnostic);
-      write_checkpoint(seconds_since(wall_start), "checkpoint_failed_state.h5");
+      write_checkpoint(seconds_since(wall_start), segment_cpu_seconds(), "checkpoint_failed_state.h5");
       note += ", state reached in " + path("checkpoint_failed_state.h5");
     } catch (const std::exception& e) {
       note += std::string("; the failed state could not be saved: ") + e.what();
@@ -403,10 +414,11 @@ class RunDriver {
     progress_.frames = writer_->frames();
   }
 
-  void write_checkpoint(double wall, const char* name = "checkpoint.h5") {
+  void write_checkpoint(double wall, double cpu, const char* name = "checkpoint.h5") {
     timed_output([&] { writer_->flush(); });
     io::Checkpoint c;
-    c.meta = io::checkpoint_meta_json({config_.resolved, run_start(), progress_, detector_->to_json()}, wall, kVersion);
+    c.meta = io::checkpoint_meta_json({config_.resolved, run_start(), progress_, detector_->to_json()}, wall, cpu,
+                                          kVersion);
     c.positions.assign(state_->data(), state_->data() + state_->size());
     c.radii = radii_;
     c.model = model_->snapshot();
@@ -431,16 +443,17 @@ class RunDriver {
     return segment_time_breakdown(model_->times(), model_times_at_setup_, setup_seconds_, output_seconds_, wall);
   }
 
-  nlohmann::json finish(double wall, const nlohmann::json& breakdown) {
+  nlohmann::json finish(double wall, double cpu, const nlohmann::json& breakdown) {
     const nlohmann::json summary = run_summary({config_, run_start(), progress_, *detector_, *integrator_, *model_,
                                                 writer_->frames(), options_.threads, progress_.wall_before + wall,
-                                                breakdown});
+                                                progress_.cpu_before + cpu, breakdown});
     io::write_json_atomically(path("summary.json"), summary);
     return summary;
   }
 
   const io::RunConfig& config_;
   RunOptions options_;
+  double cpu_start_ = 0.0;  // process CPU seconds when this segment began
   std::string dir_;
   integrators::SundialsContext context_;
   std::optional<model::SuspensionModel> model_;

@@ -63,6 +63,7 @@ nlohmann::json run_summary(const RunSummaryInputs& in) {
       {"segments", progress.segments},
       {"shear_reversals_made", made_reversals(config, progress)},
       {"wall_seconds", in.total_wall},
+      {"cpu_seconds", io::finite_or_null(in.total_cpu)},
       {"strain_per_second", simulated / in.total_wall},
       {"seconds_per_strain", in.total_wall / simulated},
       {"time_breakdown", in.time_breakdown},

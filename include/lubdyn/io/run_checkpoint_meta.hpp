@@ -35,6 +35,9 @@ struct RunProgress {
   double min_gap_production = std::numeric_limits<double>::infinity();
   double next_checkpoint = 0.0;
   double wall_before = 0.0;  // wall seconds of earlier segments
+  // CPU seconds (all threads) of earlier segments; NaN when a segment's were not recorded
+  // (checkpoints written before lubdyn counted them).
+  double cpu_before = 0.0;
   int segments = 1;          // this segment's number
   std::int64_t reversals_done = 0;  // of run.shear_reversals
   // ∫ σ_p dγ by part (4 parts × 9 components, row-major): since the last frame, and over
@@ -51,10 +54,12 @@ struct RunCheckpointMeta {
   nlohmann::json steady_state;  // SteadyStateDetector's own record
 };
 
-/// The meta JSON of a checkpoint taken `segment_wall` seconds into the current segment.
-nlohmann::json checkpoint_meta_json(const RunCheckpointMeta& meta, double segment_wall, const char* version);
-/// Read it back; the progress is that of the next segment (segments + 1, wall seconds so
-/// far in wall_before). Throws CheckpointError naming a missing or mistyped key.
+/// The meta JSON of a checkpoint taken `segment_wall` seconds (and `segment_cpu` CPU seconds)
+/// into the current segment.
+nlohmann::json checkpoint_meta_json(const RunCheckpointMeta& meta, double segment_wall, double segment_cpu,
+                                    const char* version);
+/// Read it back; the progress is that of the next segment (segments + 1, wall and CPU seconds
+/// so far in wall_before, cpu_before). Throws CheckpointError naming a missing or mistyped key.
 RunCheckpointMeta read_checkpoint_meta(const nlohmann::json& meta, const std::string& path);
 
 }  // namespace lubdyn::io

@@ -25,6 +25,7 @@ struct RunSummaryInputs {
   std::int64_t frames;
   int threads;
   double total_wall;              // all segments
+  double total_cpu;               // CPU seconds of all segments, all threads (NaN: not known)
   nlohmann::json time_breakdown;  // this segment (segment_time_breakdown)
 };
 
