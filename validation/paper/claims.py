@@ -5,7 +5,8 @@ Usage: /usr/bin/python3 validation/paper/claims.py [validation/paper]
 Reads DIR/{fig3b,fig9a,fig9b}/campaign.json (as `lubdyn campaign aggregate` writes them) and
 the per-run DIR/*/runs/*/analysis.json, writes DIR/claims.json (id, the paper's statement,
 the numbers with standard errors and seeds, holds: true / false / null when the data are not
-there yet) and prints the table for DIR/README.md. "Significant" means a difference of more
+there yet, and provisional when a verdict rests on fewer than 4 seeds at some point) and
+prints the table for DIR/README.md. "Significant" means a difference of more
 than twice the combined standard error over seeds.
 """
 import glob
@@ -64,8 +65,26 @@ MUS = [0.0, 0.1, 0.18, 0.25, 0.5, 0.75, 1.0]
 claims = []
 
 
+MIN_SEEDS = 4  # the issue's least number of seeds per state point
+
+
+def fewest_seeds(numbers):
+    """The smallest seed count behind a claim's numbers: a value's "seeds", or the length of
+    a list of per-run values; None where nothing counts seeds."""
+    if isinstance(numbers, dict):
+        if isinstance(numbers.get("seeds"), int):
+            return numbers["seeds"]
+        counts = [c for c in map(fewest_seeds, numbers.values()) if c is not None]
+        return min(counts) if counts else None
+    if isinstance(numbers, list):
+        return len(numbers)
+    return None
+
+
 def claim(cid, statement, numbers, holds, how):
-    claims.append({"id": cid, "statement": statement, "numbers": numbers, "holds": holds, "test": how})
+    seeds = fewest_seeds(numbers)
+    claims.append({"id": cid, "statement": statement, "numbers": numbers, "holds": holds, "test": how,
+                   "fewest_seeds": seeds, "provisional": holds is not None and (seeds is None or seeds < MIN_SEEDS)})
 
 
 # C1 / C3: D_yy against phi.
@@ -174,4 +193,6 @@ print("| claim | the paper | holds | test |")
 print("|---|---|---|---|")
 for c in claims:
     verdict = {True: "yes", False: "**no**", None: "not yet (data missing)"}[c["holds"]]
+    if c["provisional"]:
+        verdict += f" (provisional: {c['fewest_seeds']} seeds at its thinnest point, {MIN_SEEDS} needed)"
     print(f"| {c['id']} | {c['statement']} | {verdict} | {c['test']} |")
