@@ -10,9 +10,9 @@ copies them) of the bidisperse campaign and of the monodisperse fig9a points wit
 Per (ε, μ): the mean over seeds and its standard error (sample standard deviation / √n) of
 D_yy (all spheres; for the mixture also the small and large spheres alone), the ratio
 mixture / monodisperse with its propagated error, and the mixture's D_yy over ā², ā the
-number-mean radius. Lengths are in units of the small sphere's radius, which is the
-monodisperse spheres' radius: D_yy is in γ̇ a₁². A point with fewer than 4 finished seeds on
-either side is marked provisional.
+number-mean radius, and over a₃₂², a₃₂ = <a³>/<a²> the Sauter mean radius. Lengths are in
+units of the small sphere's radius, which is the monodisperse spheres' radius: D_yy is in
+γ̇ a₁². A point with fewer than 4 finished seeds on either side is marked provisional.
 """
 import argparse
 import json
@@ -54,10 +54,20 @@ def mean_se(values):
     return mean, math.sqrt(var / n)
 
 
-def number_mean_radius(analysis):
+def radius_moment(analysis, k):
+    """<a^k> over the spheres, from each species' count and mean radius (exact for two sizes)."""
     species = analysis.get("species") or {}
     count = sum(s["count"] for s in species.values())
-    return sum(s["count"] * s["mean_radius"] for s in species.values()) / count if count else 1.0
+    return sum(s["count"] * s["mean_radius"] ** k for s in species.values()) / count if count else 1.0
+
+
+def number_mean_radius(analysis):
+    return radius_moment(analysis, 1)
+
+
+def sauter_mean_radius(analysis):
+    """a_32 = <a^3>/<a^2>: the radius of the monodisperse spheres with the same volume per surface."""
+    return radius_moment(analysis, 3) / radius_moment(analysis, 2)
 
 
 def entry(values, seeds):
@@ -78,6 +88,8 @@ def table(mono_dir, bi_dir):
             row[f"bi_D_yy_{label}"] = entry([a["species"][k]["D_yy"] for _, a in runs], [s for s, _ in runs])
         row["bi_D_yy_over_mean_radius_squared"] = entry(
             [a["D_yy"] / number_mean_radius(a) ** 2 for _, a in b_runs], [s for s, _ in b_runs])
+        row["bi_D_yy_over_sauter_radius_squared"] = entry(
+            [a["D_yy"] / sauter_mean_radius(a) ** 2 for _, a in b_runs], [s for s, _ in b_runs])
         m, b = row["mono_D_yy"], row["bi_D_yy"]
         if m["mean"] and b["mean"] is not None:
             r = b["mean"] / m["mean"]
@@ -102,14 +114,15 @@ def fmt(e, digits=4):
 
 
 def markdown(rows):
-    lines = ["| ε | μ | monodisperse D_yy (seeds) | mixture D_yy (seeds) | small | large | mixture / mono | mixture D_yy / ā² |",
-             "|---|---|---|---|---|---|---|---|"]
+    lines = ["| ε | μ | monodisperse D_yy (seeds) | mixture D_yy (seeds) | small | large | mixture / mono | mixture D_yy / ā² | mixture D_yy / a₃₂² |",
+             "|---|---|---|---|---|---|---|---|---|"]
     for r in rows:
         mark = " (provisional)" if r["provisional"] else ""
         lines.append(
             f"| {r['roughness']:g} | {r['friction']:g}{mark} | {fmt(r['mono_D_yy'])} ({len(r['mono_D_yy']['seeds'])}) | "
             f"{fmt(r['bi_D_yy'])} ({len(r['bi_D_yy']['seeds'])}) | {fmt(r['bi_D_yy_small'])} | {fmt(r['bi_D_yy_large'])} | "
-            f"{fmt(r['ratio_bi_over_mono'], 3)} | {fmt(r['bi_D_yy_over_mean_radius_squared'])} |")
+            f"{fmt(r['ratio_bi_over_mono'], 3)} | {fmt(r['bi_D_yy_over_mean_radius_squared'])} | "
+            f"{fmt(r['bi_D_yy_over_sauter_radius_squared'])} |")
     return "\n".join(lines) + "\n"
 
 
