@@ -11,7 +11,7 @@ dest="${2:?destination folder, holding runs/NAME/summary.json and analysis.json}
 lubdyn="${3:-build/src/lubdyn}"
 tmp="$(mktemp -d)"
 trap 'rm -rf "$tmp"' EXIT
-"$lubdyn" campaign expand "$campaign" --out "$tmp" > /dev/null 2>&1
+"$lubdyn" campaign expand "$campaign" --out "$tmp" > "$tmp/expand.log" 2>&1 || { cat "$tmp/expand.log" >&2; exit 1; }
 # The manifest names the campaign by its absolute path; the committed table names it as given.
 /usr/bin/python3 - "$tmp/manifest.json" "$campaign" <<'PY'
 import json, sys
