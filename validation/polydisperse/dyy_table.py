@@ -1,16 +1,18 @@
 #!/usr/bin/python3
 """D_yy of the bidisperse 1 : 1.4 mixture against the monodisperse suspension (issue table).
 
-Reads the committed per-run results (runs/NAME/analysis.json, as validation/paper/collect.sh
-copies them) of the bidisperse campaign and of the monodisperse fig9a points with the same
-(ε, μ), and writes dyy_table.json and dyy_table.md next to this script:
+Reads the tables `lubdyn campaign aggregate` wrote of the committed runs (campaign.json, as
+validation/paper/aggregate_committed.sh or the campaign itself leaves them) of the bidisperse
+campaign and of the monodisperse fig9a points with the same (ε, μ), and writes dyy_table.json
+and dyy_table.md next to this script:
 
     /usr/bin/python3 validation/polydisperse/dyy_table.py
 
-Per (ε, μ): the mean over seeds and its standard error (sample standard deviation / √n) of
-D_yy (all spheres; for the mixture also the small and large spheres alone), the ratio
+Per (ε, μ): the aggregate's mean over seeds and standard error (sample standard deviation /
+√n) of D_yy (all spheres; for the mixture also the small and large spheres alone), the ratio
 mixture / monodisperse with its propagated error, and the mixture's D_yy over ā², ā the
-number-mean radius, and over a₃₂², a₃₂ = <a³>/<a²> the Sauter mean radius. Lengths are in
+number-mean radius, and over a₃₂², a₃₂ = <a³>/<a²> the Sauter mean radius (from the
+species' counts and radii of the committed runs, which every run shares). Lengths are in
 units of the small sphere's radius, which is the monodisperse spheres' radius: D_yy is in
 γ̇ a₁². A point with fewer than 4 finished seeds on either side is marked provisional.
 """
@@ -18,78 +20,53 @@ import argparse
 import json
 import math
 import pathlib
-import re
 import sys
 
 HERE = pathlib.Path(__file__).resolve().parent
 REPO = HERE.parent.parent
 POINTS = [(eps, mu) for eps in (0.002, 0.02) for mu in (0.0, 0.5)]
-NAME = re.compile(r"friction-([0-9.eE+-]+)_roughness-([0-9.eE+-]+)_seed-(\d+)$")
 MIN_SEEDS = 4
 
 
-def runs_by_point(runs_dir):
-    """{(eps, mu): [(seed, analysis), ...]} for every run directory with an analysis.json."""
-    out = {}
-    if not runs_dir.is_dir():
-        return out
-    for d in sorted(runs_dir.iterdir()):
-        m = NAME.match(d.name)
-        f = d / "analysis.json"
-        if not m or not f.is_file():
-            continue
-        mu, eps, seed = float(m.group(1)), float(m.group(2)), int(m.group(3))
-        out.setdefault((eps, mu), []).append((seed, json.loads(f.read_text())))
-    return out
+def points_of(campaign_json):
+    """{(eps, mu): aggregated point} of a campaign table; empty if it is not there yet."""
+    if not campaign_json.is_file():
+        return {}
+    points = json.loads(campaign_json.read_text())["points"]
+    return {(p["parameters"]["contact.roughness"], p["parameters"]["contact.friction"]): p for p in points}
 
 
-def mean_se(values):
-    n = len(values)
-    if n == 0:
-        return None, None
-    mean = sum(values) / n
-    if n < 2:
-        return mean, None
-    var = sum((v - mean) ** 2 for v in values) / (n - 1)
-    return mean, math.sqrt(var / n)
+def radius_moments(runs_dir):
+    """(<a>, <a²>, <a³>) of the mixture from its runs' species (count, mean radius: exact for
+    two sizes); every run must have the same, or a single rescaling would not hold."""
+    compositions = set()
+    for f in sorted(runs_dir.glob("*/analysis.json")):
+        species = json.loads(f.read_text()).get("species") or {}
+        compositions.add(tuple(sorted((k, s["count"], s["mean_radius"]) for k, s in species.items())))
+    if len(compositions) != 1:
+        sys.exit(f"dyy_table: {runs_dir}: expected one composition shared by every run, found {len(compositions)}")
+    species = next(iter(compositions))
+    count = sum(n for _, n, _ in species)
+    return tuple(sum(n * r ** k for _, n, r in species) / count for k in (1, 2, 3))
 
 
-def radius_moment(analysis, k):
-    """<a^k> over the spheres, from each species' count and mean radius (exact for two sizes)."""
-    species = analysis.get("species") or {}
-    count = sum(s["count"] for s in species.values())
-    return sum(s["count"] * s["mean_radius"] ** k for s in species.values()) / count if count else 1.0
+def entry(point, key, scale=1.0):
+    if point is None or point.get(key) is None:
+        return {"mean": None, "stderr": None, "seeds": point["finished"] if point else 0}
+    se = point.get(key + "_stderr")
+    return {"mean": point[key] / scale, "stderr": None if se is None else se / scale, "seeds": point["finished"]}
 
 
-def number_mean_radius(analysis):
-    return radius_moment(analysis, 1)
-
-
-def sauter_mean_radius(analysis):
-    """a_32 = <a^3>/<a^2>: the radius of the monodisperse spheres with the same volume per surface."""
-    return radius_moment(analysis, 3) / radius_moment(analysis, 2)
-
-
-def entry(values, seeds):
-    mean, se = mean_se(values)
-    return {"mean": mean, "stderr": se, "seeds": seeds}
-
-
-def table(mono_dir, bi_dir):
-    mono, bi = runs_by_point(mono_dir), runs_by_point(bi_dir)
+def table(mono_json, bi_json, bi_runs):
+    mono, bi = points_of(mono_json), points_of(bi_json)
+    a1, a2, a3 = radius_moments(bi_runs) if bi else (1.0, 1.0, 1.0)
     rows = []
     for eps, mu in POINTS:
-        m_runs, b_runs = mono.get((eps, mu), []), bi.get((eps, mu), [])
-        row = {"roughness": eps, "friction": mu,
-               "mono_D_yy": entry([a["D_yy"] for _, a in m_runs], [s for s, _ in m_runs]),
-               "bi_D_yy": entry([a["D_yy"] for _, a in b_runs], [s for s, _ in b_runs])}
-        for k, label in (("0", "small"), ("1", "large")):
-            runs = [(s, a) for s, a in b_runs if k in (a.get("species") or {})]
-            row[f"bi_D_yy_{label}"] = entry([a["species"][k]["D_yy"] for _, a in runs], [s for s, _ in runs])
-        row["bi_D_yy_over_mean_radius_squared"] = entry(
-            [a["D_yy"] / number_mean_radius(a) ** 2 for _, a in b_runs], [s for s, _ in b_runs])
-        row["bi_D_yy_over_sauter_radius_squared"] = entry(
-            [a["D_yy"] / sauter_mean_radius(a) ** 2 for _, a in b_runs], [s for s, _ in b_runs])
+        m_point, b_point = mono.get((eps, mu)), bi.get((eps, mu))
+        row = {"roughness": eps, "friction": mu, "mono_D_yy": entry(m_point, "D_yy"), "bi_D_yy": entry(b_point, "D_yy"),
+               "bi_D_yy_small": entry(b_point, "D_yy_species_0"), "bi_D_yy_large": entry(b_point, "D_yy_species_1"),
+               "bi_D_yy_over_mean_radius_squared": entry(b_point, "D_yy", a1 ** 2),
+               "bi_D_yy_over_sauter_radius_squared": entry(b_point, "D_yy", (a3 / a2) ** 2)}
         m, b = row["mono_D_yy"], row["bi_D_yy"]
         if m["mean"] and b["mean"] is not None:
             r = b["mean"] / m["mean"]
@@ -99,7 +76,7 @@ def table(mono_dir, bi_dir):
             row["ratio_bi_over_mono"] = {"mean": r, "stderr": se}
         else:
             row["ratio_bi_over_mono"] = {"mean": None, "stderr": None}
-        row["provisional"] = len(m_runs) < MIN_SEEDS or len(b_runs) < MIN_SEEDS
+        row["provisional"] = m["seeds"] < MIN_SEEDS or b["seeds"] < MIN_SEEDS
         rows.append(row)
     return rows
 
@@ -119,8 +96,8 @@ def markdown(rows):
     for r in rows:
         mark = " (provisional)" if r["provisional"] else ""
         lines.append(
-            f"| {r['roughness']:g} | {r['friction']:g}{mark} | {fmt(r['mono_D_yy'])} ({len(r['mono_D_yy']['seeds'])}) | "
-            f"{fmt(r['bi_D_yy'])} ({len(r['bi_D_yy']['seeds'])}) | {fmt(r['bi_D_yy_small'])} | {fmt(r['bi_D_yy_large'])} | "
+            f"| {r['roughness']:g} | {r['friction']:g}{mark} | {fmt(r['mono_D_yy'])} ({r['mono_D_yy']['seeds']}) | "
+            f"{fmt(r['bi_D_yy'])} ({r['bi_D_yy']['seeds']}) | {fmt(r['bi_D_yy_small'])} | {fmt(r['bi_D_yy_large'])} | "
             f"{fmt(r['ratio_bi_over_mono'], 3)} | {fmt(r['bi_D_yy_over_mean_radius_squared'])} | "
             f"{fmt(r['bi_D_yy_over_sauter_radius_squared'])} |")
     return "\n".join(lines) + "\n"
@@ -128,14 +105,16 @@ def markdown(rows):
 
 def main():
     p = argparse.ArgumentParser(description=__doc__.split("\n")[0])
-    p.add_argument("--mono", type=pathlib.Path, default=REPO / "validation/paper/fig9a/runs")
-    p.add_argument("--bi", type=pathlib.Path, default=HERE / "bidisperse/runs")
+    p.add_argument("--mono", type=pathlib.Path, default=REPO / "validation/paper/fig9a",
+                   help="folder of the monodisperse campaign.json")
+    p.add_argument("--bi", type=pathlib.Path, default=HERE / "bidisperse",
+                   help="folder of the bidisperse campaign.json and runs/")
     p.add_argument("--out", type=pathlib.Path, default=HERE, help="folder for dyy_table.json and .md")
     args = p.parse_args()
     for d in (args.mono, args.bi):
-        if not d.is_dir():
-            print(f"dyy_table: {d}: no such folder (no finished runs collected yet?)", file=sys.stderr)
-    rows = table(args.mono, args.bi)
+        if not (d / "campaign.json").is_file():
+            print(f"dyy_table: {d}/campaign.json: not there (no runs aggregated yet?)", file=sys.stderr)
+    rows = table(args.mono / "campaign.json", args.bi / "campaign.json", args.bi / "runs")
     args.out.mkdir(parents=True, exist_ok=True)
     (args.out / "dyy_table.json").write_text(json.dumps({"points": rows}, indent=1) + "\n")
     md = markdown(rows)
