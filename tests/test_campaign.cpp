@@ -42,6 +42,15 @@ std::string read_text(const fs::path& p) {
   return s.str();
 }
 
+/// The cells of one campaign.csv line (an empty last cell included).
+std::vector<std::string> csv_cells(const std::string& line) {
+  std::vector<std::string> cells;
+  std::stringstream row(line);
+  for (std::string cell; std::getline(row, cell, ',');) cells.push_back(cell);
+  if (!line.empty() && line.back() == ',') cells.push_back("");
+  return cells;
+}
+
 /// campaign.csv without the timing columns (strain_per_second and cpu_seconds differ between runs).
 std::string table_without_timing(const fs::path& csv) {
   std::istringstream in(read_text(csv));
@@ -49,11 +58,7 @@ std::string table_without_timing(const fs::path& csv) {
   std::vector<bool> keep;
   bool header = true;
   while (std::getline(in, line)) {
-    std::vector<std::string> cells;
-    std::stringstream row(line);
-    std::string cell;
-    while (std::getline(row, cell, ',')) cells.push_back(cell);
-    if (line.back() == ',') cells.push_back("");
+    const std::vector<std::string> cells = csv_cells(line);
     if (header) {
       for (const auto& c : cells) keep.push_back(c.rfind("strain_per_second", 0) != 0 && c.rfind("cpu_seconds", 0) != 0);
       header = false;
@@ -207,20 +212,16 @@ TEST(Campaign, SpeciesDiffusivitiesGetColumnsOfTheirOwn) {
   EXPECT_NEAR(p.at("D_yy_species_1").get<double>(), 0.035, 1e-15);
   EXPECT_NEAR(p.at("D_yy_species_1_stderr").get<double>(), 0.005, 1e-15);
   EXPECT_NEAR(p.at("D_zz_species_1").get<double>(), 0.02, 1e-15);
-  const std::string csv = read_text(dir / "campaign.csv");
-  const std::string header = csv.substr(0, csv.find('\n'));
+  std::istringstream csv(read_text(dir / "campaign.csv"));
+  std::string header, first_row;
+  std::getline(csv, header);
+  std::getline(csv, first_row);
   for (const char* column : {",D_yy_species_0,D_yy_species_0_stderr", ",D_zz_species_1,D_zz_species_1_stderr"})
     EXPECT_NE(header.find(column), std::string::npos) << header;
   // The CSV's cell under D_yy_species_0 holds the same mean.
-  auto cells = [](const std::string& line) {
-    std::vector<std::string> out;
-    std::istringstream in(line);
-    for (std::string cell; std::getline(in, cell, ',');) out.push_back(cell);
-    return out;
-  };
-  const auto names = cells(header), row = cells(csv.substr(header.size() + 1));
+  const auto names = csv_cells(header), row = csv_cells(first_row);
   const auto at = std::find(names.begin(), names.end(), "D_yy_species_0") - names.begin();
-  ASSERT_LT(static_cast<std::size_t>(at), row.size()) << csv;
+  ASSERT_LT(static_cast<std::size_t>(at), row.size()) << header << "\n" << first_row;
   EXPECT_NEAR(std::stod(row[at]), 0.06, 1e-15);
 }
 
