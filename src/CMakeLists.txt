@@ -1,5 +1,14 @@
 configure_file(${PROJECT_SOURCE_DIR}/include/lubdyn/version.hpp.in
                ${PROJECT_BINARY_DIR}/generated/lubdyn/version.hpp @ONLY)
+# The revision is looked up at every build, not at configure time, so that a binary built after
+# a commit names that commit (summary.json's lubdyn_revision).
+set(LUBDYN_REVISION_CPP ${PROJECT_BINARY_DIR}/generated/revision.cpp)
+add_custom_target(lubdyn_revision
+  COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DIN=${PROJECT_SOURCE_DIR}/src/revision.cpp.in
+          -DOUT=${LUBDYN_REVISION_CPP} -P ${PROJECT_SOURCE_DIR}/cmake/write_revision.cmake
+  BYPRODUCTS ${LUBDYN_REVISION_CPP}
+  COMMENT "lubdyn source revision"
+  VERBATIM)
 
 # One library per layer would be overkill at this size; one core library whose sources are
 # grouped by layer (see ARCHITECTURE.md), and the CLI on top.
@@ -46,7 +55,9 @@ add_library(lubdyn_core
   simulation/run_summary.cpp
   simulation/fault_injection.cpp
   simulation/pair_driver.cpp
+  ${LUBDYN_REVISION_CPP}
 )
+add_dependencies(lubdyn_core lubdyn_revision)
 target_include_directories(lubdyn_core PUBLIC
   ${PROJECT_SOURCE_DIR}/include ${PROJECT_BINARY_DIR}/generated)
 target_compile_options(lubdyn_core PRIVATE ${LUBDYN_WARNINGS})

@@ -5,14 +5,30 @@
 #include <hdf5.h>
 
 #include <cmath>
+#include <cstdio>
 #include <fstream>
 #include <numbers>
+#include <string>
 
 #include "cli_helpers.hpp"
 #include "lubdyn/io/run_config.hpp"
 
 namespace lubdyn {
 namespace {
+
+// What cmake/write_revision.cmake records, asked of git now.
+std::string source_revision() {
+  const std::string command =
+      std::string("git -C ") + LUBDYN_SOURCE_DIR + " describe --always --dirty --abbrev=12 2> /dev/null";
+  std::string out;
+  if (FILE* pipe = ::popen(command.c_str(), "r")) {
+    char buffer[256];
+    while (std::fgets(buffer, sizeof buffer, pipe)) out += buffer;
+    if (::pclose(pipe) != 0) out.clear();
+  }
+  while (!out.empty() && (out.back() == '\n' || out.back() == '\r')) out.pop_back();
+  return out.empty() ? "unknown" : out;
+}
 
 TEST(SmokeRun, HundredParticlesOneStrainUnit) {
   const auto dir = testing::scratch_directory("smoke");
@@ -50,6 +66,11 @@ TEST(SmokeRun, HundredParticlesOneStrainUnit) {
   const double cpu = summary.at("cpu_seconds").get<double>();
   EXPECT_GT(cpu, 0.0);
   EXPECT_LE(cpu, summary.at("threads").get<int>() * wall * 1.01 + 0.01);
+  // The run names the source it was built from: the commit git reports for this tree now (a
+  // binary older than the last commit fails here), or "unknown" outside a git checkout. Only
+  // the commit is compared: the tree may have been edited since the build ("-dirty").
+  const auto strip_dirty = [](std::string r) { return r.ends_with("-dirty") ? r.substr(0, r.size() - 6) : r; };
+  EXPECT_EQ(strip_dirty(summary.at("lubdyn_revision").get<std::string>()), strip_dirty(source_revision()));
   double parts = 0.0;
   // Every part does work in a run of 5000 steps with frames (a timer that is not wired in
   // reads 0 and fails here).

@@ -8,6 +8,7 @@
 #include <array>
 #include <cmath>
 #include <stdexcept>
+#include <string>
 #include <vector>
 
 #include "hdf5_util.hpp"
@@ -189,7 +190,7 @@ class H5mdWriter final : public TrajectoryWriter {
       hdf5::write_string_attribute(author, "name", "lubdyn user");
       Handle creator(hdf5::create_group(h5md, "creator"));
       hdf5::write_string_attribute(creator, "name", "lubdyn");
-      hdf5::write_string_attribute(creator, "version", kVersion);
+      hdf5::write_string_attribute(creator, "version", std::string(kVersion) + " (revision " + revision() + ")");
     }
     Handle particles(hdf5::create_group(file_, "particles"));
     Handle all(hdf5::create_group(particles, "all"));

@@ -4,6 +4,7 @@
 #include <string>
 
 #include "lubdyn/io/checkpoint.hpp"
+#include "lubdyn/version.hpp"
 
 namespace lubdyn::io {
 
@@ -27,6 +28,7 @@ nlohmann::json checkpoint_meta_json(const RunCheckpointMeta& m, double segment_w
       {"strain_since_frame", p.strain_since_frame},
       {"stress_production", p.stress_production}};
   return {{"lubdyn_version", version},
+          {"lubdyn_revision", revision()},
           {"config", m.config},
           {"N", m.start.particles},
           {"strain", p.strain},

@@ -178,6 +178,7 @@ PairResult run_pair(const io::PairConfig& config, const PairOptions& options) {
   auto& summary = result.summary;
   summary = {
       {"lubdyn_version", kVersion},
+      {"lubdyn_revision", revision()},
       {"radii", {config.radii[0], config.radii[1]}},
       {"y_initial", s[1]},
       {"y_final", last.y},

@@ -28,6 +28,7 @@ nlohmann::json run_summary(const RunSummaryInputs& in) {
   const auto steady = in.detector.steady_at();
   nlohmann::json summary = {
       {"lubdyn_version", kVersion},
+      {"lubdyn_revision", revision()},
       {"N", in.start.particles},
       {"volume_fraction", in.start.volume_fraction},
       {"box_length", config.particles.box_length},
