@@ -68,23 +68,25 @@ claims = []
 MIN_SEEDS = 4  # the issue's least number of seeds per state point
 
 
-def fewest_seeds(numbers):
-    """The smallest seed count behind a claim's numbers: a value's "seeds", or the length of
-    a list of per-run values; None where nothing counts seeds."""
+def thinnest(numbers, where=""):
+    """(seeds, where) of the point with the fewest seeds behind a claim's numbers: a value's
+    "seeds", or the length of a list of per-run values, with the key path that leads to it;
+    None where nothing counts seeds."""
     if isinstance(numbers, dict):
         if isinstance(numbers.get("seeds"), int):
-            return numbers["seeds"]
-        counts = [c for c in map(fewest_seeds, numbers.values()) if c is not None]
-        return min(counts) if counts else None
+            return numbers["seeds"], where
+        found = [t for k, v in numbers.items() if (t := thinnest(v, f"{where}/{k}" if where else k)) is not None]
+        return min(found, key=lambda t: t[0]) if found else None
     if isinstance(numbers, list):
-        return len(numbers)
+        return len(numbers), where
     return None
 
 
 def claim(cid, statement, numbers, holds, how):
-    seeds = fewest_seeds(numbers)
+    seeds, where = thinnest(numbers) or (None, None)
     claims.append({"id": cid, "statement": statement, "numbers": numbers, "holds": holds, "test": how,
-                   "fewest_seeds": seeds, "provisional": holds is not None and (seeds is None or seeds < MIN_SEEDS)})
+                   "fewest_seeds": seeds, "thinnest_point": where,
+                   "provisional": holds is not None and (seeds is None or seeds < MIN_SEEDS)})
 
 
 # C1 / C3: D_yy against phi.
@@ -194,5 +196,5 @@ print("|---|---|---|---|")
 for c in claims:
     verdict = {True: "yes", False: "**no**", None: "not yet (data missing)"}[c["holds"]]
     if c["provisional"]:
-        verdict += f" (provisional: {c['fewest_seeds']} seeds at its thinnest point, {MIN_SEEDS} needed)"
+        verdict += f" (provisional: {c['fewest_seeds']} of the {MIN_SEEDS} seeds needed at {c['thinnest_point']})"
     print(f"| {c['id']} | {c['statement']} | {verdict} | {c['test']} |")
