@@ -14,6 +14,7 @@ struct SyntheticTrajectory {
   double dt = 0.1;
   std::vector<double> positions;   // frames × N × 3
   std::vector<double> velocities;  // empty, or frames × N × 3
+  std::vector<double> contacts_per_particle;  // empty, or one per frame (/observables)
   std::size_t frames() const { return positions.size() / (3 * static_cast<std::size_t>(particles)); }
 };
 
@@ -53,6 +54,13 @@ inline void write_synthetic_h5md(const std::string& path, const SyntheticTraject
     write_dataset(vel, "value", H5T_NATIVE_DOUBLE, t.velocities.data(), {frames, n, 3});
     write_dataset(vel, "time", H5T_NATIVE_DOUBLE, time.data(), {frames});
     H5Gclose(vel);
+  }
+  if (!t.contacts_per_particle.empty()) {
+    const hid_t nc = group("/observables/contacts_per_particle");
+    write_dataset(nc, "value", H5T_NATIVE_DOUBLE, t.contacts_per_particle.data(), {frames});
+    write_dataset(nc, "time", H5T_NATIVE_DOUBLE, time.data(), {frames});
+    write_dataset(nc, "step", H5T_NATIVE_LLONG, step.data(), {frames});
+    H5Gclose(nc);
   }
   H5Pclose(link);
   H5Fclose(file);

@@ -121,7 +121,8 @@ TEST(Analysis, StructureFactorOfLayersAndOfRandomPoints) {
 // there is only the occupancy noise, O(1) per frame: below N/10 with a wide margin. S_max
 // must be the peak over 1.6 ≤ λ ≤ 2.4 (docs/model.md §8), so it reads N at λ = 20/11; reading
 // S at λ = 2 (what analyze did before) fails this test. The layers form half-way through:
-// the per-frame layer order (largest S_k in the window) is then N, and O(1) before it.
+// the per-frame layer order (largest S_k in the window) is then N, and O(1) before it. N_c is
+// given as 2 + frame/1000, so its block means over frames 50b … 50b + 49 are 2 + (50b + 24.5)/1000.
 TEST(Analysis, StructureFactorPeakOfElevenLayersIsFoundOffHalfTheBox) {
   const int n = 330, frames = 200;
   std::mt19937_64 rng(5);
@@ -134,6 +135,7 @@ TEST(Analysis, StructureFactorPeakOfElevenLayersIsFoundOffHalfTheBox) {
       const double y = f < frames / 2 ? u(rng) : (20.0 / 11.0) * (i % 11) + 0.3;
       t.positions.insert(t.positions.end(), {u(rng), y, u(rng)});
     }
+  for (int f = 0; f < frames; ++f) t.contacts_per_particle.push_back(2.0 + f / 1000.0);
   const auto r = analyse(t, "eleven-layers");
   ASSERT_TRUE(r.s_max);
   EXPECT_NEAR(*r.s_max_wavelength, 20.0 / 11.0, 1e-12);
@@ -155,7 +157,11 @@ TEST(Analysis, StructureFactorPeakOfElevenLayersIsFoundOffHalfTheBox) {
   EXPECT_NEAR(r.layer_order.peak[2], n, 1e-6 * n);
   EXPECT_NEAR(r.layer_order.strain[2], 10.0, 1e-9);
   EXPECT_NEAR(r.layer_order.wavelength[3], 20.0 / 11.0, 1e-12);
+  ASSERT_EQ(r.layer_order.contacts_per_particle.size(), 4u);
+  for (std::size_t b = 0; b < 4; ++b)
+    EXPECT_NEAR(r.layer_order.contacts_per_particle[b], 2.0 + (50.0 * b + 24.5) / 1000.0, 1e-12) << b;
   const auto j = analysis::combine_runs({r});
+  EXPECT_EQ(j.at("runs")[0].at("layer_order").at("N_c").size(), 4u);
   EXPECT_NEAR(j.at("S_max_wavelength").get<double>(), 20.0 / 11.0, 1e-12);
   EXPECT_EQ(j.at("runs")[0].at("structure_factor").at("S").size(), lambda.size());
 }

@@ -199,7 +199,8 @@ nlohmann::json combine_runs(const std::vector<RunAnalysis>& runs) {
                        {"layer_order",
                         {{"strain", r.layer_order.strain},
                          {"S_peak", r.layer_order.peak},
-                         {"wavelength", r.layer_order.wavelength}}},
+                         {"wavelength", r.layer_order.wavelength},
+                         {"N_c", r.layer_order.contacts_per_particle}}},
                        {"N_c", value_or_null(r.contacts_per_particle)},
                        {"sigma2_Uy", value_or_null(r.sigma2_uy)},
                        {"sigma2_Omega", value_or_null(r.sigma2_omega)},
@@ -233,7 +234,7 @@ nlohmann::json combine_runs(const std::vector<RunAnalysis>& runs) {
                   "S_max_wavelength: the lambda of the peak of the run-averaged S"},
             {"layer_order", "per frame the largest |sum exp(i q_y y)|^2 / N over 1.6 <= lambda <= 2.4, "
                             "averaged over blocks of 5 strain (strain from the first analysed frame); "
-                            "every frame in layer_order.csv"},
+                            "every frame in layer_order.csv; N_c: contacts per particle over the same blocks"},
             {"g", "g(r, theta): theta about the y axis, both orientations of each pair, normalised by "
                   "frames N rho V_bin"},
             {"radii", "S(q_y) and g(r, theta) count sphere centres, each sphere once whatever its radius; "

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <complex>
 #include <map>
+#include <numeric>
 #include <numbers>
 #include <span>
 #include <stdexcept>
@@ -35,11 +36,15 @@ bool in_layer_window(double lambda, const AnalysisOptions& o) {
   return analysis::in_layer_window(lambda, o.layer_lambda_min, o.layer_lambda_max);
 }
 
+std::size_t frames_per_block(double frame_spacing, double block_strain) {
+  return static_cast<std::size_t>(std::max(1.0, std::round(block_strain / frame_spacing)));
+}
+
 LayerOrderSeries block_layer_order(const std::vector<double>& peak, const std::vector<double>& lambda,
                                    double frame_spacing, double block_strain) {
   LayerOrderSeries s;
   if (peak.empty() || !(frame_spacing > 0.0)) return s;
-  const auto per_block = static_cast<std::size_t>(std::max(1.0, std::round(block_strain / frame_spacing)));
+  const std::size_t per_block = frames_per_block(frame_spacing, block_strain);
   for (std::size_t from = 0; from < peak.size(); from += per_block) {
     const std::size_t to = std::min(peak.size(), from + per_block);
     double sum = 0.0;
@@ -308,6 +313,16 @@ RunAnalysis analyze_trajectory(const io::H5mdReader& reader, const AnalysisOptio
     double sum = 0;
     for (std::size_t k = from; k < nc->size(); ++k) sum += (*nc)[k];
     if (nc->size() > from) r.contacts_per_particle = sum / static_cast<double>(nc->size() - from);
+    // Next to the layer order, over the same blocks of frames: whether contacts follow layers.
+    if (from == static_cast<std::size_t>(first) && !r.layer_order.strain.empty()) {
+      const std::size_t per_block = frames_per_block(r.frame_spacing, o.layer_block_strain);
+      for (std::size_t b = from; b < nc->size(); b += per_block) {
+        const std::size_t to = std::min(nc->size(), b + per_block);
+        r.layer_order.contacts_per_particle.push_back(
+            std::accumulate(nc->begin() + static_cast<std::ptrdiff_t>(b), nc->begin() + static_cast<std::ptrdiff_t>(to), 0.0) /
+            static_cast<double>(to - b));
+      }
+    }
   }
   if (velocities) {
     r.sigma2_uy = var_uy_sum / static_cast<double>(r.frames);

@@ -34,6 +34,8 @@ struct LayerOrderSeries {
   std::vector<double> strain;      // block start, strain since the first analysed frame
   std::vector<double> peak;        // block mean of the frame's largest S_k in the window
   std::vector<double> wavelength;  // λ most often at the peak in the block
+  std::vector<double> contacts_per_particle;  // block mean of N_c over the same frames (empty
+                                              // when the file has no per-frame N_c)
 };
 
 struct Histogram2D {
