@@ -20,6 +20,8 @@ baseline, and the script warns if it reaches the threshold. Smooth frictionless 
 are summarised too, for comparison. A run is layered if any block is. D_yy is compared two ways: per run (layered
 against unlayered runs of a group) and per quarter of a run (analyze's D_yy_blocks, each
 against the mean layer order of the same quarter), which compares the two within a run.
+Where analyze gives N_c over the same blocks (lubdyn since 73d4d13), the mean N_c of layered
+and of unlayered blocks is compared too, and drawn next to the layer order.
 """
 import json
 import math
@@ -55,6 +57,9 @@ def read_run(folder, source):
     duration = run["duration"]
     order = run["layer_order"]
     blocks = [(s, S) for s, S in zip(order["strain"], order["S_peak"]) if s < duration]  # last entry: one frame
+    contacts = order.get("N_c") or []
+    nc_layered = [c for (s, S), c in zip(blocks, contacts) if S > LAYERED_S]
+    nc_unlayered = [c for (s, S), c in zip(blocks, contacts) if S <= LAYERED_S]
     quarter = duration / len(run["D_yy_blocks"])
     quarters = []
     for q, d_yy in enumerate(run["D_yy_blocks"]):
@@ -72,6 +77,7 @@ def read_run(folder, source):
         "first_layered_strain": layered[0] if layered else None,
         "last_layered_strain": layered[-1] if layered else None,
         "D_yy": run["D_yy"], "D_zz": run["D_zz"], "quarters": quarters,
+        "N_c_blocks": {"layered": nc_layered, "unlayered": nc_unlayered} if contacts else None,
         "cpu_seconds": summary.get("cpu_seconds"),
     }
 
@@ -112,6 +118,9 @@ def summarize(runs):
             "D_yy_unlayered_runs": mean_se([r["D_yy"] for r in members if not r["layered"]]),
             "D_yy_layered_quarters": mean_se(lq) + (len(lq),),
             "D_yy_unlayered_quarters": mean_se(uq) + (len(uq),),
+            # block means pooled over the group's runs (blocks of one run are correlated: a spread, not an error)
+            "N_c_layered_blocks": mean_se([c for r in members if r["N_c_blocks"] for c in r["N_c_blocks"]["layered"]]),
+            "N_c_unlayered_blocks": mean_se([c for r in members if r["N_c_blocks"] for c in r["N_c_blocks"]["unlayered"]]),
         })
     return out
 
@@ -127,15 +136,16 @@ def markdown(groups, runs, base):
     lines = [f"Layered: a 5-strain block whose mean layer order (largest S(q_y), 1.6 ≤ λ ≤ 2.4) exceeds {LAYERED_S:g}. "
              f"Baseline, the largest block in any fig9a run at the other states (smooth, or with friction): "
              f"{base[0]:.1f} ({base[1]}).", "",
-             "| ε | μ | Δγ | runs (source) | layered runs | time layered | first layered at strain | D_yy, layered runs | D_yy, unlayered runs | D_yy per quarter, layered (n) | unlayered (n) |",
-             "|---|---|---|---|---|---|---|---|---|---|---|"]
+             "| ε | μ | Δγ | runs (source) | layered runs | time layered | first layered at strain | D_yy, layered runs | D_yy, unlayered runs | D_yy per quarter, layered (n) | unlayered (n) | N_c, layered blocks | unlayered blocks |",
+             "|---|---|---|---|---|---|---|---|---|---|---|---|---|"]
     for g in groups:
         lines.append(
             f"| {g['roughness']:g} | {g['friction']:g} | {g['dt']:g} | {g['runs']} ({g['source']}, seeds {','.join(map(str, g['seeds']))}) | "
             f"{g['layered_runs']} of {g['runs']} | {fmt(g['layered_fraction_mean'], 2)} | "
             f"{', '.join(f'{s:g}' for s in g['first_layered_strain']) or '–'} | {fmt(g['D_yy_layered_runs'])} | "
             f"{fmt(g['D_yy_unlayered_runs'])} | {fmt(g['D_yy_layered_quarters'])} ({g['D_yy_layered_quarters'][2]}) | "
-            f"{fmt(g['D_yy_unlayered_quarters'])} ({g['D_yy_unlayered_quarters'][2]}) |")
+            f"{fmt(g['D_yy_unlayered_quarters'])} ({g['D_yy_unlayered_quarters'][2]}) | "
+            f"{fmt(g['N_c_layered_blocks'], 3)} | {fmt(g['N_c_unlayered_blocks'], 3)} |")
     lines += ["", "| run | source | strain | S_max (λ) | largest block (at strain) | time layered | D_yy | D_zz |",
               "|---|---|---|---|---|---|---|---|"]
     for r in runs:
@@ -150,19 +160,24 @@ def figures(runs, groups):
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
     keys = [group_key(g) for g in groups]
-    fig, axes = plt.subplots(len(keys), 1, figsize=(7, 2.2 * len(keys)), sharex=True, squeeze=False)
-    for ax, key in zip(axes[:, 0], keys):
+    fig, axes = plt.subplots(len(keys), 2, figsize=(11, 2.2 * len(keys)), sharex=True, squeeze=False)
+    for (ax, ax_nc), key in zip(axes, keys):
         for r in (r for r in runs if group_key(r) == key):
             folder = (HERE if r["source"] == "layering" else PAPER / "fig9a") / "runs" / r["name"]
             order = json.loads((folder / "analysis.json").read_text())["runs"][0]["layer_order"]
-            blocks = [(s, S) for s, S in zip(order["strain"], order["S_peak"]) if s < r["strain"][1] - r["strain"][0]]
-            ax.plot([r["strain"][0] + s + 2.5 for s, _ in blocks], [S for _, S in blocks], marker=".", label=f"seed {r['seed']}")
+            kept = [s < r["strain"][1] - r["strain"][0] for s in order["strain"]]
+            mid = [r["strain"][0] + s + 2.5 for s, k in zip(order["strain"], kept) if k]
+            line, = ax.plot(mid, [S for S, k in zip(order["S_peak"], kept) if k], marker=".", label=f"seed {r['seed']}")
+            if order.get("N_c"):
+                ax_nc.plot(mid, [c for c, k in zip(order["N_c"], kept) if k], marker=".", color=line.get_color())
+        ax_nc.set_ylabel("N_c")
         ax.axhline(LAYERED_S, color="grey", linestyle="--", linewidth=0.8)
         ax.set_yscale("log")
         ax.set_ylabel("layer order")
         ax.set_title(f"ε = {key[0]:g}, μ = {key[1]:g}, Δγ = {key[2]:g} ({key[3]})", fontsize=9)
         ax.legend(fontsize=7, ncol=4)
     axes[-1, 0].set_xlabel("strain (each block of 5 at its middle)")
+    axes[-1, 1].set_xlabel("strain (N_c where analyze gave it per block)")
     fig.tight_layout()
     fig.savefig(HERE / "layer_order.png", dpi=110)
     fig, ax = plt.subplots(figsize=(5.5, 4))
