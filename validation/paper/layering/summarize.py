@@ -177,7 +177,7 @@ def figures(runs, groups):
         ax.set_title(f"ε = {key[0]:g}, μ = {key[1]:g}, Δγ = {key[2]:g} ({key[3]})", fontsize=9)
         ax.legend(fontsize=7, ncol=4)
     axes[-1, 0].set_xlabel("strain (each block of 5 at its middle)")
-    axes[-1, 1].set_xlabel("strain (N_c where analyze gave it per block)")
+    axes[-1, 1].set_xlabel("strain")
     fig.tight_layout()
     fig.savefig(HERE / "layer_order.png", dpi=110)
     fig, ax = plt.subplots(figsize=(5.5, 4))
