@@ -121,6 +121,35 @@ TEST(Campaign, NestedKeysSweepNestedSections) {
   }
 }
 
+// Run names are directory names and words in the workflow's shell commands: a swept file path
+// names its run by the file's stem, other unsafe characters (here a space) become '_', and
+// two files of the same stem in different folders collide and are refused by name.
+TEST(Campaign, SweptFilesNameRunsByTheirStem) {
+  const auto dir = testing::scratch_directory("campaign-files");
+  fs::create_directories(dir / "a");
+  fs::create_directories(dir / "b");
+  for (const char* f : {"a/start-1.csv", "b/my start.csv", "b/start-1.csv"}) testing::write_text(dir / f, "x,y,z\n1,1,1\n4,4,4\n");
+  auto base = tiny_base();
+  base["particles"] = {{"box_length", 7.5}};
+  auto campaign_of = [&](const char* first, const char* second) {
+    const nlohmann::json files = {(dir / first).string(), (dir / second).string()};
+    testing::write_text(dir / "c.json",
+                        nlohmann::json({{"base", base}, {"zip", {{"particles.initial_state", files}}}}).dump());
+    return io::load_campaign((dir / "c.json").string());
+  };
+  const auto campaign = campaign_of("a/start-1.csv", "b/my start.csv");
+  ASSERT_EQ(campaign.runs.size(), 2u);
+  EXPECT_EQ(campaign.runs[0].name, "initial_state-start-1_seed-1");
+  EXPECT_EQ(campaign.runs[1].name, "initial_state-my_start_seed-1");
+  EXPECT_EQ(campaign.runs[1].config["particles"]["initial_state"], (dir / "b/my start.csv").string());
+  try {
+    campaign_of("a/start-1.csv", "b/start-1.csv");
+    ADD_FAILURE() << "two runs of the same name were accepted";
+  } catch (const io::ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find("two runs share the name initial_state-start-1_seed-1"), std::string::npos) << e.what();
+  }
+}
+
 TEST(Campaign, BadCampaignsAreRefusedBeforeAnyWork) {
   const auto dir = testing::scratch_directory("campaign-bad");
   auto error_of = [&](const nlohmann::json& c) {

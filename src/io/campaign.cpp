@@ -1,6 +1,7 @@
 #include "lubdyn/io/campaign.hpp"
 
 #include <algorithm>
+#include <cctype>
 #include <cstdio>
 #include <filesystem>
 #include <set>
@@ -11,14 +12,26 @@
 namespace lubdyn::io {
 namespace {
 
+/// A swept value as it appears in run names, which are also directory names and words in the
+/// workflow's shell commands: numbers as %g; a file path by its stem (".../start-3.csv" →
+/// "start-3"); in any other text each run of characters outside [A-Za-z0-9.+-] becomes one '_'.
 std::string format_value(const nlohmann::json& v) {
   if (v.is_number()) {
     char text[32];
     std::snprintf(text, sizeof text, "%g", v.get<double>());
     return text;
   }
-  if (v.is_string()) return v.get<std::string>();
-  return v.dump();
+  std::string text = v.is_string() ? v.get<std::string>() : v.dump();
+  if (v.is_string() && text.find('/') != std::string::npos) text = std::filesystem::path(text).stem().string();
+  std::string safe;
+  for (const char ch : text) {
+    const bool keep = std::isalnum(static_cast<unsigned char>(ch)) || ch == '.' || ch == '+' || ch == '-';
+    if (keep) safe += ch;
+    else if (safe.empty() || safe.back() != '_') safe += '_';
+  }
+  while (!safe.empty() && safe.back() == '_') safe.pop_back();
+  if (!safe.empty() && safe.front() == '_') safe.erase(0, 1);
+  return safe.empty() ? "_" : safe;
 }
 
 /// The run-name part of a key: its last component ("friction" of "contact.friction",
@@ -180,7 +193,8 @@ Campaign load_campaign(const std::string& path) {
   }
   std::set<std::string> names;
   for (const auto& r : c.runs)
-    if (!names.insert(r.name).second) errors.push_back(path + ": two runs share the name " + r.name + " (repeated sweep values?)");
+    if (!names.insert(r.name).second) errors.push_back(path + ": two runs share the name " + r.name +
+                       " (repeated sweep values, or files of the same name in different folders?)");
   if (!errors.empty()) throw ConfigError(errors);
   return c;
 }
