@@ -123,8 +123,10 @@ TEST(Campaign, NestedKeysSweepNestedSections) {
 
 // Run names are directory names and words in the workflow's shell commands: a swept file path
 // names its run by the file's stem, other unsafe characters (here a space) become '_', and
-// two files of the same stem in different folders collide and are refused by name.
-TEST(Campaign, SweptFilesNameRunsByTheirStem) {
+// two files of the same stem in different folders collide and are refused by name. A relative
+// path is found next to the campaign file (this process runs elsewhere: the files would not
+// be found, and expansion would fail, if it were taken from the working directory).
+TEST(Campaign, SweptFilesNameRunsByTheirStemAndAreFoundNextToTheCampaign) {
   const auto dir = testing::scratch_directory("campaign-files");
   fs::create_directories(dir / "a");
   fs::create_directories(dir / "b");
@@ -132,15 +134,18 @@ TEST(Campaign, SweptFilesNameRunsByTheirStem) {
   auto base = tiny_base();
   base["particles"] = {{"box_length", 7.5}};
   auto campaign_of = [&](const char* first, const char* second) {
-    const nlohmann::json files = {(dir / first).string(), (dir / second).string()};
+    const nlohmann::json files = {first, second};
     testing::write_text(dir / "c.json",
                         nlohmann::json({{"base", base}, {"zip", {{"particles.initial_state", files}}}}).dump());
     return io::load_campaign((dir / "c.json").string());
   };
-  const auto campaign = campaign_of("a/start-1.csv", "b/my start.csv");
+  ASSERT_NE(fs::current_path(), dir);
+  const auto campaign = campaign_of("a/start-1.csv", (dir / "b/my start.csv").c_str());
   ASSERT_EQ(campaign.runs.size(), 2u);
   EXPECT_EQ(campaign.runs[0].name, "initial_state-start-1_seed-1");
   EXPECT_EQ(campaign.runs[1].name, "initial_state-my_start_seed-1");
+  EXPECT_EQ(campaign.runs[0].config["particles"]["initial_state"], (dir / "a/start-1.csv").string());
+  EXPECT_EQ(campaign.runs[0].parameters["particles.initial_state"], "a/start-1.csv");  // as written
   EXPECT_EQ(campaign.runs[1].config["particles"]["initial_state"], (dir / "b/my start.csv").string());
   try {
     campaign_of("a/start-1.csv", "b/start-1.csv");

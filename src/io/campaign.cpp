@@ -165,6 +165,15 @@ Campaign load_campaign(const std::string& path) {
         point += format_value(value);
       }
     if (point.empty()) point = "base";
+    // A relative initial-state file is found next to the campaign file: the runs execute in
+    // their campaign directory, not in the folder the campaign was written for.
+    if (point_config.contains("particles") && point_config["particles"].is_object() &&
+        point_config["particles"].contains("initial_state") && point_config["particles"]["initial_state"].is_string()) {
+      const std::filesystem::path file = point_config["particles"]["initial_state"].get<std::string>();
+      if (file.is_relative())
+        point_config["particles"]["initial_state"] =
+            (std::filesystem::absolute(path).parent_path() / file).lexically_normal().string();
+    }
     for (const auto seed : seeds) {
       CampaignRun run;
       run.point = point;
