@@ -3,6 +3,7 @@
 // tests: /particles/all/position/{time,value}, a fixed cubic box, optionally velocities.
 #include <hdf5.h>
 
+#include <algorithm>
 #include <string>
 #include <vector>
 
@@ -56,10 +57,12 @@ inline void write_synthetic_h5md(const std::string& path, const SyntheticTraject
     H5Gclose(vel);
   }
   if (!t.contacts_per_particle.empty()) {
+    // One value per frame, or (to test the readers) a series of another length: its first times.
+    const hsize_t values = t.contacts_per_particle.size(), stamps = std::min(values, frames);
     const hid_t nc = group("/observables/contacts_per_particle");
-    write_dataset(nc, "value", H5T_NATIVE_DOUBLE, t.contacts_per_particle.data(), {frames});
-    write_dataset(nc, "time", H5T_NATIVE_DOUBLE, time.data(), {frames});
-    write_dataset(nc, "step", H5T_NATIVE_LLONG, step.data(), {frames});
+    write_dataset(nc, "value", H5T_NATIVE_DOUBLE, t.contacts_per_particle.data(), {values});
+    write_dataset(nc, "time", H5T_NATIVE_DOUBLE, time.data(), {stamps});
+    write_dataset(nc, "step", H5T_NATIVE_LLONG, step.data(), {stamps});
     H5Gclose(nc);
   }
   H5Pclose(link);

@@ -39,11 +39,12 @@ SyntheticTrajectory random_walks(int n, int frames, double dt, double dy, double
   return t;
 }
 
-analysis::RunAnalysis analyse(const SyntheticTrajectory& t, const std::string& name) {
+analysis::RunAnalysis analyse(const SyntheticTrajectory& t, const std::string& name,
+                              const analysis::AnalysisOptions& options = {}) {
   const auto dir = testing::scratch_directory("analysis-" + name);
   testing::write_synthetic_h5md((dir / "t.h5").string(), t);
   io::H5mdReader reader((dir / "t.h5").string());
-  return analysis::analyze_trajectory(reader, {});
+  return analysis::analyze_trajectory(reader, options);
 }
 
 // D recovered from random walks. N = 400, T = 100 (1000 frames): the fit uses lags up to
@@ -162,6 +163,18 @@ TEST(Analysis, StructureFactorPeakOfElevenLayersIsFoundOffHalfTheBox) {
     EXPECT_NEAR(r.layer_order.contacts_per_particle[b], 2.0 + (50.0 * b + 24.5) / 1000.0, 1e-12) << b;
   const auto j = analysis::combine_runs({r});
   EXPECT_EQ(j.at("runs")[0].at("layer_order").at("N_c").size(), 4u);
+  // With the first 2 strain (20 frames) skipped the blocks start at frame 20, N_c's too: means
+  // 2 + (20 + 50b + 24.5)/1000, and the last block holds the remaining 30 frames.
+  analysis::AnalysisOptions skip;
+  skip.skip_strain = 2.0;
+  const auto s = analyse(t, "eleven-layers-skip", skip);
+  ASSERT_EQ(s.layer_order.contacts_per_particle.size(), 4u);
+  for (std::size_t b = 0; b < 3; ++b)
+    EXPECT_NEAR(s.layer_order.contacts_per_particle[b], 2.0 + (20.0 + 50.0 * b + 24.5) / 1000.0, 1e-12) << b;
+  EXPECT_NEAR(s.layer_order.contacts_per_particle[3], 2.0 + (170.0 + 14.5) / 1000.0, 1e-12);
+  // An N_c series that is not one value per frame cannot be put next to the frames' blocks.
+  t.contacts_per_particle.resize(frames / 2);
+  EXPECT_TRUE(analyse(t, "eleven-layers-short-nc").layer_order.contacts_per_particle.empty());
   EXPECT_NEAR(j.at("S_max_wavelength").get<double>(), 20.0 / 11.0, 1e-12);
   EXPECT_EQ(j.at("runs")[0].at("structure_factor").at("S").size(), lambda.size());
 }

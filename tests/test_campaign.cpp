@@ -130,7 +130,8 @@ TEST(Campaign, SweptFilesNameRunsByTheirStemAndAreFoundNextToTheCampaign) {
   const auto dir = testing::scratch_directory("campaign-files");
   fs::create_directories(dir / "a");
   fs::create_directories(dir / "b");
-  for (const char* f : {"a/start-1.csv", "b/my start.csv", "b/start-1.csv"}) testing::write_text(dir / f, "x,y,z\n1,1,1\n4,4,4\n");
+  for (const char* f : {"a/start-1.csv", "b/my start.csv", "b/start-1.csv"})
+    testing::write_text(dir / f, "x,y,z\n1,1,1\n4,4,4\n");
   auto base = tiny_base();
   base["particles"] = {{"box_length", 7.5}};
   auto campaign_of = [&](const char* first, const char* second) {
@@ -151,7 +152,8 @@ TEST(Campaign, SweptFilesNameRunsByTheirStemAndAreFoundNextToTheCampaign) {
     campaign_of("a/start-1.csv", "b/start-1.csv");
     ADD_FAILURE() << "two runs of the same name were accepted";
   } catch (const io::ConfigError& e) {
-    EXPECT_NE(std::string(e.what()).find("two runs share the name initial_state-start-1_seed-1"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("two runs share the name initial_state-start-1_seed-1"), std::string::npos)
+        << e.what();
   }
 }
 

@@ -6,6 +6,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <fstream>
 #include <numbers>
 #include <string>
@@ -16,18 +17,27 @@
 namespace lubdyn {
 namespace {
 
-// What cmake/write_revision.cmake records, asked of git now.
-std::string source_revision() {
-  const std::string command =
-      std::string("git -C ") + LUBDYN_SOURCE_DIR + " describe --always --dirty --abbrev=12 2> /dev/null";
+// The first line a shell command prints; empty if it fails.
+std::string first_line_of(const std::string& command) {
   std::string out;
-  if (FILE* pipe = ::popen(command.c_str(), "r")) {
-    char buffer[256];
+  if (FILE* pipe = ::popen((command + " 2> /dev/null").c_str(), "r")) {
+    char buffer[4096];
     while (std::fgets(buffer, sizeof buffer, pipe)) out += buffer;
     if (::pclose(pipe) != 0) out.clear();
   }
-  while (!out.empty() && (out.back() == '\n' || out.back() == '\r')) out.pop_back();
-  return out.empty() ? "unknown" : out;
+  return out.substr(0, out.find_first_of("\r\n"));
+}
+
+// What cmake/write_revision.cmake records, asked of git now: the commit, if the source folder
+// is the top of a git checkout, else "unknown".
+std::string source_revision() {
+  const std::string git = std::string("git -C '") + LUBDYN_SOURCE_DIR + "' ";
+  const std::string top = first_line_of(git + "rev-parse --show-toplevel");
+  std::error_code error;
+  if (top.empty() || std::filesystem::canonical(top, error) != std::filesystem::canonical(LUBDYN_SOURCE_DIR, error))
+    return "unknown";
+  const std::string described = first_line_of(git + "describe --always --dirty --abbrev=12 --exclude='*'");
+  return described.empty() ? "unknown" : described;
 }
 
 TEST(SmokeRun, HundredParticlesOneStrainUnit) {

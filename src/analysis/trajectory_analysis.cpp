@@ -314,13 +314,13 @@ RunAnalysis analyze_trajectory(const io::H5mdReader& reader, const AnalysisOptio
     for (std::size_t k = from; k < nc->size(); ++k) sum += (*nc)[k];
     if (nc->size() > from) r.contacts_per_particle = sum / static_cast<double>(nc->size() - from);
     // Next to the layer order, over the same blocks of frames: whether contacts follow layers.
-    if (from == static_cast<std::size_t>(first) && !r.layer_order.strain.empty()) {
+    if (nc->size() == static_cast<std::size_t>(reader.frames()) && !r.layer_order.strain.empty()) {
       const std::size_t per_block = frames_per_block(r.frame_spacing, o.layer_block_strain);
       for (std::size_t b = from; b < nc->size(); b += per_block) {
         const std::size_t to = std::min(nc->size(), b + per_block);
-        r.layer_order.contacts_per_particle.push_back(
-            std::accumulate(nc->begin() + static_cast<std::ptrdiff_t>(b), nc->begin() + static_cast<std::ptrdiff_t>(to), 0.0) /
-            static_cast<double>(to - b));
+        const auto begin = nc->begin() + static_cast<std::ptrdiff_t>(b);
+        const auto end = nc->begin() + static_cast<std::ptrdiff_t>(to);
+        r.layer_order.contacts_per_particle.push_back(std::accumulate(begin, end, 0.0) / static_cast<double>(to - b));
       }
     }
   }

@@ -15,7 +15,8 @@
 int main(int argc, char** argv) {
   CLI::App app{"lubdyn: dense non-Brownian suspensions in simple shear (lubrication, Hertz "
                "contact, Cundall–Strack friction, Lees–Edwards box)"};
-  app.set_version_flag("--version", std::string("lubdyn ") + lubdyn::kVersion + " (revision " + lubdyn::revision() + ")");
+  app.set_version_flag("--version",
+                       std::string("lubdyn ") + lubdyn::kVersion + " (revision " + lubdyn::revision() + ")");
   app.require_subcommand(1);
 
   lubdyn::cli::RunArguments run_args;

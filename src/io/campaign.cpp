@@ -12,17 +12,21 @@
 namespace lubdyn::io {
 namespace {
 
+/// The run-name part of a key: its last component ("friction" of "contact.friction",
+/// "ratio" of "particles.radii.ratio").
+std::string leaf(const std::string& dotted) { return dotted.substr(dotted.rfind('.') + 1); }
+
 /// A swept value as it appears in run names, which are also directory names and words in the
-/// workflow's shell commands: numbers as %g; a file path by its stem (".../start-3.csv" →
-/// "start-3"); in any other text each run of characters outside [A-Za-z0-9.+-] becomes one '_'.
-std::string format_value(const nlohmann::json& v) {
+/// workflow's shell commands: numbers as %g; the initial-state file by its stem (".../start-3.csv"
+/// → "start-3"); in any other text each run of characters outside [A-Za-z0-9.+-] becomes one '_'.
+std::string format_value(const std::string& key, const nlohmann::json& v) {
   if (v.is_number()) {
     char text[32];
     std::snprintf(text, sizeof text, "%g", v.get<double>());
     return text;
   }
   std::string text = v.is_string() ? v.get<std::string>() : v.dump();
-  if (v.is_string() && text.find('/') != std::string::npos) text = std::filesystem::path(text).stem().string();
+  if (v.is_string() && leaf(key) == "initial_state") text = std::filesystem::path(text).stem().string();
   std::string safe;
   for (const char ch : text) {
     const bool keep = std::isalnum(static_cast<unsigned char>(ch)) || ch == '.' || ch == '+' || ch == '-';
@@ -33,10 +37,6 @@ std::string format_value(const nlohmann::json& v) {
   if (!safe.empty() && safe.front() == '_') safe.erase(0, 1);
   return safe.empty() ? "_" : safe;
 }
-
-/// The run-name part of a key: its last component ("friction" of "contact.friction",
-/// "ratio" of "particles.radii.ratio").
-std::string leaf(const std::string& dotted) { return dotted.substr(dotted.rfind('.') + 1); }
 
 }  // namespace
 
@@ -162,7 +162,7 @@ Campaign load_campaign(const std::string& path) {
         if (!point.empty()) point += '_';
         point += leaf(key);
         point += '-';
-        point += format_value(value);
+        point += format_value(key, value);
       }
     if (point.empty()) point = "base";
     // A relative initial-state file is found next to the campaign file: the runs execute in

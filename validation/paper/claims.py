@@ -84,6 +84,7 @@ def thinnest(numbers, where=""):
 
 def claim(cid, statement, numbers, holds, how):
     seeds, where = thinnest(numbers) or (None, None)
+    where = where or "the claim's numbers"
     claims.append({"id": cid, "statement": statement, "numbers": numbers, "holds": holds, "test": how,
                    "fewest_seeds": seeds, "thinnest_point": where,
                    "provisional": holds is not None and (seeds is None or seeds < MIN_SEEDS)})

@@ -17,11 +17,14 @@ Why 30: the paper finds the peak "at least an order of magnitude higher" for rou
 spheres than for any other state, whose S_max is 2.5-6 in fig9a; 30 is ten times their typical
 3. The largest block in any committed fig9a run at those other states is printed as the
 baseline, and the script warns if it reaches the threshold. Smooth frictionless fig9a runs
-are summarised too, for comparison. A run is layered if any block is. D_yy is compared two ways: per run (layered
-against unlayered runs of a group) and per quarter of a run (analyze's D_yy_blocks, each
-against the mean layer order of the same quarter), which compares the two within a run.
-Where analyze gives N_c over the same blocks (lubdyn since 73d4d13), the mean N_c of layered
-and of unlayered blocks is compared too, and drawn next to the layer order.
+are summarised too, for comparison. A run is layered if any block is.
+
+D_yy is compared two ways: per run (layered against unlayered runs of a group) and per
+quarter of a run (analyze's D_yy_blocks, each against the mean layer order of the same
+quarter), which compares the two within a run but is confounded with time when the layers
+come early. Where analyze gives N_c over the same blocks (the current lubdyn does), the N_c of
+layered and of unlayered blocks is compared too (mean and standard deviation over the pooled
+blocks), and drawn next to the layer order.
 """
 import json
 import math
@@ -46,20 +49,39 @@ def mean_se(values):
     return m, math.sqrt(sum((v - m) ** 2 for v in values) / (n - 1) / n)
 
 
+def whole_blocks(run):
+    """(strain, S_peak, N_c or None) of a run's layer-order blocks, without the last entry when
+    it starts at the end of the trajectory (it then holds a single frame)."""
+    order = run["layer_order"]
+    contacts = order.get("N_c") or [None] * len(order["strain"])
+    return [(s, S, c) for s, S, c in zip(order["strain"], order["S_peak"], contacts) if s < run["duration"]]
+
+
+def mean_sd(values):
+    """Mean and sample standard deviation: for blocks of the same runs, which are correlated,
+    a spread rather than an error."""
+    m, se = mean_se(values)
+    return m, None if se is None else se * math.sqrt(len(values))
+
+
 def read_run(folder, source):
     name = folder.name
     match = NAME.match(name)
     if not match or not (folder / "analysis.json").is_file() or not (folder / "summary.json").is_file():
         return None
     summary = json.loads((folder / "summary.json").read_text())
-    run = json.loads((folder / "analysis.json").read_text())["runs"][0]
-    start = summary.get("warmup_strain") or 0.0  # frames begin after the warm-up
+    analysis = json.loads((folder / "analysis.json").read_text())
+    run = analysis["runs"][0]
+    # Frames begin after the warm-up, and the analysis after its --skip.
+    start = (summary.get("warmup_strain") or 0.0) + (analysis.get("skip_strain") or 0.0)
     duration = run["duration"]
-    order = run["layer_order"]
-    blocks = [(s, S) for s, S in zip(order["strain"], order["S_peak"]) if s < duration]  # last entry: one frame
-    contacts = order.get("N_c") or []
-    nc_layered = [c for (s, S), c in zip(blocks, contacts) if S > LAYERED_S]
-    nc_unlayered = [c for (s, S), c in zip(blocks, contacts) if S <= LAYERED_S]
+    with_nc = whole_blocks(run)
+    blocks = [(s, S) for s, S, _ in with_nc]
+    if not blocks or not run["D_yy_blocks"]:
+        sys.exit(f"summarize: {folder}: no layer-order blocks or D_yy quarters (run too short?)")
+    contacts = [c for _, _, c in with_nc if c is not None]
+    nc_layered = [c for _, S, c in with_nc if c is not None and S > LAYERED_S]
+    nc_unlayered = [c for _, S, c in with_nc if c is not None and S <= LAYERED_S]
     quarter = duration / len(run["D_yy_blocks"])
     quarters = []
     for q, d_yy in enumerate(run["D_yy_blocks"]):
@@ -69,7 +91,9 @@ def read_run(folder, source):
     layered = [start + s for s, S in blocks if S > LAYERED_S]
     peak = max(blocks, key=lambda b: b[1])
     return {
-        "name": name, "source": source, "roughness": float(match["eps"] or 0.02), "friction": float(match["mu"]), "seed": int(match["seed"]),
+        # the layering campaign's runs (named by dt) are all at eps = 2e-2
+        "name": name, "source": source, "roughness": float(match["eps"] or 0.02), "friction": float(match["mu"]),
+        "seed": int(match["seed"]),
         "dt": summary["integrator_config"]["dt"], "strain": [start, start + duration],
         "S_max": run["S_max"], "S_max_wavelength": run["S_max_wavelength"],
         "peak_block": {"S_peak": peak[1], "strain": start + peak[0]},
@@ -87,9 +111,9 @@ def baseline():
     largest = None
     for f in sorted((PAPER / "fig9a" / "runs").glob("*/analysis.json")):
         m = NAME.match(f.parent.name)
-        if m and float(m["eps"]) == 0.02 and float(m["mu"]) == 0.0:
+        if not m or m["eps"] is None or (float(m["eps"]) == 0.02 and float(m["mu"]) == 0.0):
             continue
-        S = max(json.loads(f.read_text())["runs"][0]["layer_order"]["S_peak"])
+        S = max(S for _, S, _ in whole_blocks(json.loads(f.read_text())["runs"][0]))
         if largest is None or S > largest[0]:
             largest = (S, f.parent.name)
     return largest
@@ -118,9 +142,9 @@ def summarize(runs):
             "D_yy_unlayered_runs": mean_se([r["D_yy"] for r in members if not r["layered"]]),
             "D_yy_layered_quarters": mean_se(lq) + (len(lq),),
             "D_yy_unlayered_quarters": mean_se(uq) + (len(uq),),
-            # block means pooled over the group's runs (blocks of one run are correlated: a spread, not an error)
-            "N_c_layered_blocks": mean_se([c for r in members if r["N_c_blocks"] for c in r["N_c_blocks"]["layered"]]),
-            "N_c_unlayered_blocks": mean_se([c for r in members if r["N_c_blocks"] for c in r["N_c_blocks"]["unlayered"]]),
+            # block means pooled over the group's runs: mean ± standard deviation
+            "N_c_layered_blocks": mean_sd([c for r in members if r["N_c_blocks"] for c in r["N_c_blocks"]["layered"]]),
+            "N_c_unlayered_blocks": mean_sd([c for r in members if r["N_c_blocks"] for c in r["N_c_blocks"]["unlayered"]]),
         })
     return out
 
@@ -135,8 +159,9 @@ def fmt(pair, digits=4):
 def markdown(groups, runs, base):
     lines = [f"Layered: a 5-strain block whose mean layer order (largest S(q_y), 1.6 ≤ λ ≤ 2.4) exceeds {LAYERED_S:g}. "
              f"Baseline, the largest block in any fig9a run at the other states (smooth, or with friction): "
-             f"{base[0]:.1f} ({base[1]}).", "",
-             "| ε | μ | Δγ | runs (source) | layered runs | time layered | first layered at strain | D_yy, layered runs | D_yy, unlayered runs | D_yy per quarter, layered (n) | unlayered (n) | N_c, layered blocks | unlayered blocks |",
+             f"{base[0]:.1f} ({base[1]}). Means ± standard errors over runs or quarters; N_c of blocks "
+             f"pooled over a group's runs: mean ± standard deviation.", "",
+             "| ε | μ | Δγ | runs (source) | layered runs | time layered | first layered at strain | D_yy, layered runs | D_yy, unlayered runs | D_yy per quarter, layered (n) | unlayered (n) | N_c, layered blocks (± sd) | unlayered blocks (± sd) |",
              "|---|---|---|---|---|---|---|---|---|---|---|---|---|"]
     for g in groups:
         lines.append(
@@ -166,7 +191,8 @@ def figures(runs, groups):
             folder = (HERE if r["source"] == "layering" else PAPER / "fig9a") / "runs" / r["name"]
             order = json.loads((folder / "analysis.json").read_text())["runs"][0]["layer_order"]
             kept = [s < r["strain"][1] - r["strain"][0] for s in order["strain"]]
-            mid = [r["strain"][0] + s + 2.5 for s, k in zip(order["strain"], kept) if k]
+            half = 0.5 * (order["strain"][1] - order["strain"][0]) if len(order["strain"]) > 1 else 0.0
+            mid = [r["strain"][0] + s + half for s, k in zip(order["strain"], kept) if k]
             line, = ax.plot(mid, [S for S, k in zip(order["S_peak"], kept) if k], marker=".", label=f"seed {r['seed']}")
             if order.get("N_c"):
                 ax_nc.plot(mid, [c for c, k in zip(order["N_c"], kept) if k], marker=".", color=line.get_color())
