@@ -1,0 +1,32 @@
+#!/usr/bin/env bash
+# The paper's example figures at phi = 0.45 (MSD, Fig. 3a; g(r, theta), Fig. 5; S(q_y), Fig. 6a;
+# C_yy, Fig. 8) for rough/smooth x mu = 0/0.25: `lubdyn analyze` over every finished seed of
+# the fig9a campaign at each of the four states, from the campaign directory's trajectories.
+# The small tables are kept in validation/paper/fig9a/examples/STATE/; plot_examples.py draws
+# them (redraw.sh calls it).
+# Usage: bash validation/paper/examples.sh CAMPAIGN_DIR [LUBDYN]
+#   e.g. bash validation/paper/examples.sh /path/runs/fig9a
+set -euo pipefail
+src="${1:?fig9a campaign directory}"
+lubdyn="${2:-build/src/lubdyn}"
+cd "$(dirname "$0")/../.."
+tmp="$(mktemp -d)"
+trap 'rm -rf "$tmp"' EXIT
+for state in "0.02 0" "0.002 0" "0.02 0.25" "0.002 0.25"; do
+  set -- $state
+  runs=()
+  for run in "$src"/runs/friction-$2_roughness-$1_seed-*/; do
+    [ -f "$run/summary.json" ] && runs+=("$run")
+  done
+  dest="validation/paper/fig9a/examples/eps-$1_mu-$2"
+  if [ "${#runs[@]}" -eq 0 ]; then
+    echo "examples: no finished run at eps = $1, mu = $2 yet"
+    continue
+  fi
+  "$lubdyn" analyze "${runs[@]}" --out "$tmp/$1-$2" --force --quiet --no-plots
+  mkdir -p "$dest"
+  for f in analysis.json msd.csv pair_correlation.csv structure_factor.csv velocity_autocorrelation.csv; do
+    cp "$tmp/$1-$2/$f" "$dest/$f"
+  done
+  echo "examples: eps = $1, mu = $2 from ${#runs[@]} runs into $dest"
+done
