@@ -3,7 +3,9 @@
 
 Reads the committed runs (summary.json, analysis.json from `lubdyn analyze`) of
   - the layering campaign, validation/paper/layering/runs/ (seeds 5-8, 200 strain from
-    placement, frames every 0.1), and
+    placement, frames every 0.1),
+  - the start campaign, validation/paper/layering/start/runs/ (200 strain from the last frames
+    of fig9a's rough mu = 0.5 runs, numbered as those runs), and
   - fig9a's runs at the same states (eps = 2e-2, mu = 0 and 0.25, seeds 1-4, 100 strain after
     the automatic warm-up), validation/paper/fig9a/runs/,
 and writes layering.json, layering.md, layer_order.png and dyy_vs_layering.png next to this
@@ -37,6 +39,8 @@ PAPER = HERE.parent
 LAYERED_S = 30.0
 FIG9A_STATES = {(0.02, 0.0), (0.02, 0.25), (0.002, 0.0)}  # (eps, mu) of fig9a taken in
 NAME = re.compile(r"friction-(?P<mu>[0-9.]+)_(?:roughness-(?P<eps>[0-9.]+)|dt-(?P<dt>[0-9.]+))_seed-(?P<seed>\d+)$")
+# start_campaign.json's runs (eps = 2e-2, mu = 0), numbered by the start frame they begin from
+START = re.compile(r"initial_state-rough-mu-0\.5-run-(?P<seed>\d+)_seed-\d+$")
 
 
 def mean_se(values):
@@ -66,7 +70,7 @@ def mean_sd(values):
 
 def read_run(folder, source):
     name = folder.name
-    match = NAME.match(name)
+    match = NAME.match(name) or START.match(name)
     if not match or not (folder / "analysis.json").is_file() or not (folder / "summary.json").is_file():
         return None
     summary = json.loads((folder / "summary.json").read_text())
@@ -92,7 +96,8 @@ def read_run(folder, source):
     peak = max(blocks, key=lambda b: b[1])
     return {
         # the layering campaign's runs (named by dt) are all at eps = 2e-2
-        "name": name, "source": source, "roughness": float(match["eps"] or 0.02), "friction": float(match["mu"]),
+        "name": name, "source": source, "roughness": float(match.groupdict().get("eps") or 0.02),
+        "friction": float(match.groupdict().get("mu") or 0.0),
         "seed": int(match["seed"]),
         "dt": summary["integrator_config"]["dt"], "strain": [start, start + duration],
         "S_max": run["S_max"], "S_max_wavelength": run["S_max_wavelength"],
@@ -188,7 +193,7 @@ def figures(runs, groups):
     fig, axes = plt.subplots(len(keys), 2, figsize=(11, 2.2 * len(keys)), sharex=True, squeeze=False)
     for (ax, ax_nc), key in zip(axes, keys):
         for r in (r for r in runs if group_key(r) == key):
-            folder = (HERE if r["source"] == "layering" else PAPER / "fig9a") / "runs" / r["name"]
+            folder = {"layering": HERE, "start": HERE / "start", "fig9a": PAPER / "fig9a"}[r["source"]] / "runs" / r["name"]
             order = json.loads((folder / "analysis.json").read_text())["runs"][0]["layer_order"]
             kept = [s < r["strain"][1] - r["strain"][0] for s in order["strain"]]
             half = 0.5 * (order["strain"][1] - order["strain"][0]) if len(order["strain"]) > 1 else 0.0
@@ -221,10 +226,11 @@ def figures(runs, groups):
 
 def main():
     runs = []
-    for source, folder in (("layering", HERE / "runs"), ("fig9a", PAPER / "fig9a" / "runs")):
+    sources = (("layering", HERE / "runs"), ("start", HERE / "start" / "runs"), ("fig9a", PAPER / "fig9a" / "runs"))
+    for source, folder in sources:
         for run_dir in sorted(folder.glob("*/")) if folder.is_dir() else []:
             r = read_run(run_dir, source)
-            if r and (source == "layering" or (r["roughness"], r["friction"]) in FIG9A_STATES):
+            if r and (source != "fig9a" or (r["roughness"], r["friction"]) in FIG9A_STATES):
                 runs.append(r)
     if not runs:
         sys.exit("summarize: no runs found")
