@@ -2,7 +2,7 @@
 """How often and when rough spheres at phi = 0.45 layer, and what layering does to D_yy.
 
 Reads the committed runs (summary.json, analysis.json from `lubdyn analyze`) of
-  - the layering campaign, validation/paper/layering/runs/ (seeds 5-8, 200 strain from
+  - the layering campaign, validation/paper/layering/placement/runs/ (seeds 5-8, 200 strain from
     placement, frames every 0.1),
   - the start campaign, validation/paper/layering/start/runs/ (200 strain from the last frames
     of fig9a's rough mu = 0.5 runs, numbered as those runs), and
@@ -193,7 +193,8 @@ def figures(runs, groups):
     fig, axes = plt.subplots(len(keys), 2, figsize=(11, 2.2 * len(keys)), sharex=True, squeeze=False)
     for (ax, ax_nc), key in zip(axes, keys):
         for r in (r for r in runs if group_key(r) == key):
-            folder = {"layering": HERE, "start": HERE / "start", "fig9a": PAPER / "fig9a"}[r["source"]] / "runs" / r["name"]
+            top = {"layering": HERE / "placement", "start": HERE / "start", "fig9a": PAPER / "fig9a"}[r["source"]]
+            folder = top / "runs" / r["name"]
             order = json.loads((folder / "analysis.json").read_text())["runs"][0]["layer_order"]
             kept = [s < r["strain"][1] - r["strain"][0] for s in order["strain"]]
             half = 0.5 * (order["strain"][1] - order["strain"][0]) if len(order["strain"]) > 1 else 0.0
@@ -226,7 +227,8 @@ def figures(runs, groups):
 
 def main():
     runs = []
-    sources = (("layering", HERE / "runs"), ("start", HERE / "start" / "runs"), ("fig9a", PAPER / "fig9a" / "runs"))
+    sources = (("layering", HERE / "placement" / "runs"), ("start", HERE / "start" / "runs"),
+               ("fig9a", PAPER / "fig9a" / "runs"))
     for source, folder in sources:
         for run_dir in sorted(folder.glob("*/")) if folder.is_dir() else []:
             r = read_run(run_dir, source)
