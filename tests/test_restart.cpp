@@ -25,6 +25,7 @@
 #include "cli_helpers.hpp"
 #include "h5_helpers.hpp"
 #include "lubdyn/io/run_checkpoint_meta.hpp"
+#include "lubdyn/version.hpp"
 
 extern char** environ;
 
@@ -175,6 +176,8 @@ TEST_F(Restart, SigkillThenResumeIsBitwiseIdentical) {
   EXPECT_EQ(j1.at("contacts_per_particle_mean"), j2.at("contacts_per_particle_mean"));
   EXPECT_EQ(j2.at("segments").get<int>(), 2);
   EXPECT_GT(j2.at("cpu_seconds").get<double>(), 0.0);  // both segments' CPU time
+  // Both segments ran this binary: its revision once per segment.
+  EXPECT_EQ(j2.at("segment_revisions"), nlohmann::json::array({revision(), revision()}));
 }
 
 // CPU seconds add up over segments as wall seconds do, so that a resumed run's summary counts
@@ -189,11 +192,15 @@ TEST(CheckpointMeta, CpuSecondsAddUpOverSegmentsOrStayUnknown) {
   EXPECT_DOUBLE_EQ(j.at("progress").at("cpu_seconds").get<double>(), 10.0);
   const io::RunCheckpointMeta back = io::read_checkpoint_meta(j, "c.h5");
   EXPECT_DOUBLE_EQ(back.progress.cpu_before, 10.0);
+  // The revisions of the segments so far travel too; a checkpoint without them has "unknown" ones.
+  EXPECT_EQ(back.progress.revisions_before, std::vector<std::string>{revision()});
   EXPECT_DOUBLE_EQ(back.progress.wall_before, 14.0);
   nlohmann::json old = j;
   old.at("progress").erase("cpu_seconds");
   const io::RunCheckpointMeta from_old = io::read_checkpoint_meta(old, "c.h5");
   EXPECT_TRUE(std::isnan(from_old.progress.cpu_before));
+  old.at("progress").erase("segment_revisions");
+  EXPECT_EQ(io::read_checkpoint_meta(old, "c.h5").progress.revisions_before, std::vector<std::string>{"unknown"});
   EXPECT_TRUE(io::checkpoint_meta_json(from_old, 1.0, 1.0, "test").at("progress").at("cpu_seconds").is_null());
 }
 

@@ -8,6 +8,12 @@
 
 namespace lubdyn::io {
 
+std::vector<std::string> segment_revisions(const RunProgress& p) {
+  std::vector<std::string> all = p.revisions_before;
+  all.emplace_back(revision());
+  return all;
+}
+
 nlohmann::json checkpoint_meta_json(const RunCheckpointMeta& m, double segment_wall, double segment_cpu,
                                     const char* version) {
   const RunProgress& p = m.progress;
@@ -23,6 +29,7 @@ nlohmann::json checkpoint_meta_json(const RunCheckpointMeta& m, double segment_w
       {"wall_seconds", p.wall_before + segment_wall},
       {"cpu_seconds", finite_or_null(p.cpu_before + segment_cpu)},
       {"segments", p.segments},
+      {"segment_revisions", segment_revisions(p)},
       {"reversals_done", p.reversals_done},
       {"stress_since_frame", p.stress_since_frame},
       {"strain_since_frame", p.strain_since_frame},
@@ -68,6 +75,9 @@ RunCheckpointMeta read_checkpoint_meta(const nlohmann::json& j, const std::strin
     q.cpu_before = p.contains("cpu_seconds") && p.at("cpu_seconds").is_number() ? p.at("cpu_seconds").get<double>()
                                                                                : std::numeric_limits<double>::quiet_NaN();
     q.segments = p.at("segments").get<int>() + 1;
+    q.revisions_before = p.contains("segment_revisions")
+                             ? p.at("segment_revisions").get<std::vector<std::string>>()
+                             : std::vector<std::string>(static_cast<std::size_t>(q.segments - 1), "unknown");
     q.reversals_done = p.value("reversals_done", std::int64_t{0});  // absent before reversals existed
     if (p.contains("stress_production")) {  // absent in checkpoints written before the stress
       q.stress_since_frame = p.at("stress_since_frame").get<std::vector<double>>();

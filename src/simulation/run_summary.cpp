@@ -62,6 +62,7 @@ nlohmann::json run_summary(const RunSummaryInputs& in) {
       {"initial_min_gap", in.start.initial_min_gap},
       {"min_gap_production", io::finite_or_null(progress.min_gap_production)},
       {"segments", progress.segments},
+      {"segment_revisions", io::segment_revisions(progress)},
       {"shear_reversals_made", made_reversals(config, progress)},
       {"wall_seconds", in.total_wall},
       {"cpu_seconds", io::finite_or_null(in.total_cpu)},

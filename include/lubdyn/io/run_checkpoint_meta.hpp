@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdint>
 #include <limits>
+#include <string>
 #include <vector>
 
 #include <nlohmann/json.hpp>
@@ -39,6 +40,9 @@ struct RunProgress {
   // (checkpoints written before lubdyn counted them).
   double cpu_before = 0.0;
   int segments = 1;          // this segment's number
+  // lubdyn_revision of each earlier segment's binary ("unknown" for segments written before
+  // lubdyn recorded it), so that a run resumed by another build says so.
+  std::vector<std::string> revisions_before;
   std::int64_t reversals_done = 0;  // of run.shear_reversals
   // ∫ σ_p dγ by part (4 parts × 9 components, row-major): since the last frame, and over
   // production (docs/model.md §11); in the checkpoint, so that a resumed run continues them.
@@ -58,6 +62,9 @@ struct RunCheckpointMeta {
 /// into the current segment.
 nlohmann::json checkpoint_meta_json(const RunCheckpointMeta& meta, double segment_wall, double segment_cpu,
                                     const char* version);
+/// The revisions of the run's segments so far: the earlier ones and this binary's.
+std::vector<std::string> segment_revisions(const RunProgress& progress);
+
 /// Read it back; the progress is that of the next segment (segments + 1, wall and CPU seconds
 /// so far in wall_before, cpu_before). Throws CheckpointError naming a missing or mistyped key.
 RunCheckpointMeta read_checkpoint_meta(const nlohmann::json& meta, const std::string& path);
