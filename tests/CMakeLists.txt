@@ -34,8 +34,12 @@ target_include_directories(lubdyn_unit_tests PRIVATE ${PROJECT_SOURCE_DIR}/src)
 add_dependencies(lubdyn_unit_tests lubdyn)
 include(GoogleTest)
 # One OpenMP/OpenBLAS thread: Debian's CHOLMOD otherwise oversubscribes 2 cores (docs/building.md).
-gtest_discover_tests(lubdyn_unit_tests
-  PROPERTIES ENVIRONMENT "OMP_THREAD_LIMIT=1;OPENBLAS_NUM_THREADS=1")
+# Not through gtest_discover_tests(PROPERTIES ENVIRONMENT "A;B"): its PROPERTIES are a list, so
+# only A arrived. A file ctest reads after the discovered tests sets both on every one of them.
+gtest_discover_tests(lubdyn_unit_tests TEST_LIST lubdyn_unit_tests_TESTS)
+file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/unit_test_environment.cmake
+  "set_tests_properties(\${lubdyn_unit_tests_TESTS} PROPERTIES ENVIRONMENT \"OMP_THREAD_LIMIT=1;OPENBLAS_NUM_THREADS=1\")\n")
+set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES ${CMAKE_CURRENT_BINARY_DIR}/unit_test_environment.cmake)
 
 # The trajectory opens in h5py and MDAnalysis (Debian's /usr/bin/python3 packages).
 add_test(NAME h5md_readers

@@ -35,9 +35,13 @@ void widen_affinity_to_all_places() {
 }  // namespace
 
 void ensure_thread_environment(int threads, char** argv) {
-  if (std::getenv("OMP_THREAD_LIMIT") != nullptr) return;  // set by the user or by us before
-  const std::string value = std::to_string(threads);
-  setenv("OMP_THREAD_LIMIT", value.c_str(), 1);
+  // Both are read as the libraries load, so both must be set before the process starts: an
+  // OMP_THREAD_LIMIT of the user's is kept, but without OPENBLAS_NUM_THREADS OpenBLAS would
+  // still start a pool that spins on the cores (set by the user or by us before: no exec).
+  const bool omp_set = std::getenv("OMP_THREAD_LIMIT") != nullptr;
+  if (omp_set && std::getenv("OPENBLAS_NUM_THREADS") != nullptr) return;
+  const std::string value = omp_set ? std::getenv("OMP_THREAD_LIMIT") : std::to_string(threads);
+  if (!omp_set) setenv("OMP_THREAD_LIMIT", value.c_str(), 1);
   // One OpenBLAS thread whatever N (see mobility::set_solver_threads).
   if (std::getenv("OPENBLAS_NUM_THREADS") == nullptr) setenv("OPENBLAS_NUM_THREADS", "1", 1);
   widen_affinity_to_all_places();
