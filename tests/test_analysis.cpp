@@ -172,6 +172,20 @@ TEST(Analysis, StructureFactorPeakOfElevenLayersIsFoundOffHalfTheBox) {
   for (std::size_t b = 0; b < 3; ++b)
     EXPECT_NEAR(s.layer_order.contacts_per_particle[b], 2.0 + (20.0 + 50.0 * b + 24.5) / 1000.0, 1e-12) << b;
   EXPECT_NEAR(s.layer_order.contacts_per_particle[3], 2.0 + (170.0 + 14.5) / 1000.0, 1e-12);
+  // --length 10 after the skip: frames 20…120 (strain 2…12), blocks at frames 20, 70 and the
+  // single frame 120, every series cut there.
+  skip.length_strain = 10.0;
+  const auto w = analyse(t, "eleven-layers-window", skip);
+  EXPECT_EQ(w.frames, 101);
+  EXPECT_EQ(w.dropped_frames, 79);
+  EXPECT_NEAR(w.last_strain, 12.0, 1e-9);
+  ASSERT_EQ(w.layer_order.contacts_per_particle.size(), 3u);
+  for (std::size_t b = 0; b < 2; ++b)
+    EXPECT_NEAR(w.layer_order.contacts_per_particle[b], 2.0 + (20.0 + 50.0 * b + 24.5) / 1000.0, 1e-12) << b;
+  EXPECT_NEAR(w.layer_order.contacts_per_particle[2], 2.120, 1e-12);
+  ASSERT_TRUE(w.contacts_per_particle);
+  EXPECT_NEAR(*w.contacts_per_particle, 2.070, 1e-12);  // mean of 2 + f/1000 over f = 20…120
+  EXPECT_EQ(w.frame_layer_order.size(), 101u);
   // An N_c series that is not one value per frame cannot be put next to the frames' blocks.
   t.contacts_per_particle.resize(frames / 2);
   EXPECT_TRUE(analyse(t, "eleven-layers-short-nc").layer_order.contacts_per_particle.empty());
@@ -300,10 +314,11 @@ TEST(Analysis, StandardErrorOverTwoRuns) {
   EXPECT_NEAR(j.at("D_yy_stderr").get<double>(), 0.5 * std::abs(d1 - d2), 1e-15);
 }
 
-// --skip: a walk with D = 0.5 for the first 50 strain and 0.05 after it. Skipping the first
-// 50 recovers 0.05 from the 500 later frames (N = 400, fit lags up to 12.5: relative standard
-// error ~5%, so 15% is a 3σ bound), while the whole trajectory mixes in the fast part.
-TEST(Analysis, SkipStrainLeavesOutTheTransient) {
+// --skip and --length: a walk with D = 0.5 for the first 50 strain and 0.05 after it.
+// Skipping the first 50 recovers 0.05 from the 500 later frames (N = 400, fit lags up to 12.5:
+// relative standard error ~5%, so 15% is a 3σ bound), while the whole trajectory mixes in the
+// fast part.
+TEST(Analysis, SkipAndLengthChooseTheAnalysedWindow) {
   SyntheticTrajectory t = random_walks(400, 1001, 0.1, 0.05, 0.05, 9);
   // Rebuild the first 501 frames as a faster walk ending where the slow walk starts.
   std::mt19937_64 rng(10);
@@ -337,6 +352,21 @@ TEST(Analysis, SkipStrainLeavesOutTheTransient) {
   EXPECT_NEAR(r.fit_y.diffusivity, 0.05, 0.15 * 0.05);
   EXPECT_NEAR(r.fit_z.diffusivity, 0.05, 0.15 * 0.05);
   EXPECT_GT(analysis::analyze_trajectory(reader, {}).fit_y.diffusivity, 0.1);  // without skipping
+  // --length: strain 25…50 alone is the fast walk (D = 0.5; 251 frames, lags up to ~6: a few
+  // per cent, so 15% again bounds it); a length past the end drops nothing.
+  analysis::AnalysisOptions fast_window;
+  fast_window.skip_strain = 25.0;
+  fast_window.length_strain = 25.0;
+  const auto f = analysis::analyze_trajectory(reader, fast_window);
+  EXPECT_EQ(f.skipped_frames, 250);
+  EXPECT_EQ(f.frames, 251);
+  EXPECT_EQ(f.dropped_frames, 500);
+  EXPECT_NEAR(f.fit_y.diffusivity, 0.5, 0.15 * 0.5);
+  skip.length_strain = 1000.0;
+  EXPECT_EQ(analysis::analyze_trajectory(reader, skip).fit_y.diffusivity, r.fit_y.diffusivity);
+  analysis::AnalysisOptions too_short;
+  too_short.length_strain = 0.5;  // 6 frames
+  EXPECT_THROW(analysis::analyze_trajectory(reader, too_short), io::TrajectoryError);
   analysis::AnalysisOptions too_far;
   too_far.skip_strain = 99.5;
   EXPECT_THROW(analysis::analyze_trajectory(reader, too_far), io::TrajectoryError);

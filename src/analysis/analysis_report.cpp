@@ -184,6 +184,7 @@ nlohmann::json combine_runs(const std::vector<RunAnalysis>& runs) {
                        {"N", r.particles},
                        {"frames", r.frames},
                        {"skipped_frames", r.skipped_frames},
+                       {"dropped_frames", r.dropped_frames},
                        {"frame_spacing", r.frame_spacing},
                        {"duration", r.duration},
                        {"D_yy", r.fit_y.diffusivity},

@@ -74,10 +74,18 @@ RunAnalysis analyze_trajectory(const io::H5mdReader& reader, const AnalysisOptio
   while (first < reader.frames() && all_times[static_cast<std::size_t>(first)] < all_times.front() + o.skip_strain - 1e-9)
     ++first;
   r.skipped_frames = first;
-  r.frames = reader.frames() - first;
+  // ... and those after times[first] + length_strain (an analysis window inside a long run).
+  std::int64_t end = first;
+  while (end < reader.frames() && (!o.length_strain || all_times[static_cast<std::size_t>(end)] <=
+                                                         all_times[static_cast<std::size_t>(first)] + *o.length_strain + 1e-9))
+    ++end;
+  r.dropped_frames = reader.frames() - end;
+  r.frames = end - first;
   if (r.frames < 8)
     throw io::TrajectoryError(reader.path() + ": at least 8 frames are needed, found " + std::to_string(r.frames) +
-                              (first > 0 ? " after skipping " + std::to_string(first) : std::string()));
+                              (first > 0 ? " after skipping " + std::to_string(first) : std::string()) +
+                              (r.dropped_frames > 0 ? " and leaving out the last " + std::to_string(r.dropped_frames)
+                                                    : std::string()));
   const std::span<const double> times(all_times.data() + first, static_cast<std::size_t>(r.frames));
   r.frame_spacing = (times.back() - times.front()) / static_cast<double>(r.frames - 1);
   for (std::size_t k = 1; k < times.size(); ++k)
@@ -122,7 +130,7 @@ RunAnalysis analyze_trajectory(const io::H5mdReader& reader, const AnalysisOptio
   std::vector<double> x, v, w;
   const geometry::ShearBox box = r.box_length ? geometry::ShearBox::lees_edwards(*r.box_length)
                                               : geometry::ShearBox::unbounded();
-  for (std::int64_t k = first; k < reader.frames(); ++k) {
+  for (std::int64_t k = first; k < end; ++k) {
     reader.positions(k, x);
     for (int i = 0; i < n; ++i) {
       ys.values.push_back(x[3 * i + 1]);
@@ -202,7 +210,7 @@ RunAnalysis analyze_trajectory(const io::H5mdReader& reader, const AnalysisOptio
 
   r.last_positions = x;  // the last frame read (snapshot.csv)
   r.radii = reader.radii();
-  r.last_strain = reader.strain(reader.frames() - 1);
+  r.last_strain = reader.strain(end - 1);
   r.msd_y = mean_squared_displacement(ys, r.frame_spacing);
   r.msd_z = mean_squared_displacement(zs, r.frame_spacing);
   r.fit_y = fit_diffusivity(r.msd_y);
@@ -283,7 +291,7 @@ RunAnalysis analyze_trajectory(const io::H5mdReader& reader, const AnalysisOptio
   if (const auto stress = reader.observable_tensor("stress")) {
     std::vector<std::array<double, 4>> per_frame;
     const auto direction = reader.observable("shear_direction");
-    for (std::int64_t k = std::max<std::int64_t>(first, 1); 9 * (k + 1) <= static_cast<std::int64_t>(stress->size()); ++k) {
+    for (std::int64_t k = std::max<std::int64_t>(first, 1); k < end && 9 * (k + 1) <= static_cast<std::int64_t>(stress->size()); ++k) {
       Mat3 s;
       for (int i = 0; i < 3; ++i)
         for (int j = 0; j < 3; ++j) s(i, j) = (*stress)[static_cast<std::size_t>(9 * k + 3 * i + j)];
@@ -309,15 +317,17 @@ RunAnalysis analyze_trajectory(const io::H5mdReader& reader, const AnalysisOptio
   }
   if (const auto nc = reader.observable("contacts_per_particle")) {
     // Sampled with the frames (one value per frame) unless a foreign file says otherwise.
-    const std::size_t from = nc->size() == static_cast<std::size_t>(reader.frames()) ? static_cast<std::size_t>(first) : 0;
+    const bool per_frame = nc->size() == static_cast<std::size_t>(reader.frames());
+    const std::size_t from = per_frame ? static_cast<std::size_t>(first) : 0;
+    const std::size_t until = per_frame ? static_cast<std::size_t>(end) : nc->size();
     double sum = 0;
-    for (std::size_t k = from; k < nc->size(); ++k) sum += (*nc)[k];
-    if (nc->size() > from) r.contacts_per_particle = sum / static_cast<double>(nc->size() - from);
+    for (std::size_t k = from; k < until; ++k) sum += (*nc)[k];
+    if (until > from) r.contacts_per_particle = sum / static_cast<double>(until - from);
     // Next to the layer order, over the same blocks of frames: whether contacts follow layers.
-    if (nc->size() == static_cast<std::size_t>(reader.frames()) && !r.layer_order.strain.empty()) {
+    if (per_frame && !r.layer_order.strain.empty()) {
       const std::size_t per_block = frames_per_block(r.frame_spacing, o.layer_block_strain);
-      for (std::size_t b = from; b < nc->size(); b += per_block) {
-        const std::size_t to = std::min(nc->size(), b + per_block);
+      for (std::size_t b = from; b < until; b += per_block) {
+        const std::size_t to = std::min(until, b + per_block);
         const auto begin = nc->begin() + static_cast<std::ptrdiff_t>(b);
         const auto end = nc->begin() + static_cast<std::ptrdiff_t>(to);
         r.layer_order.contacts_per_particle.push_back(std::accumulate(begin, end, 0.0) / static_cast<double>(to - b));

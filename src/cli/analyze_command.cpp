@@ -29,6 +29,7 @@ int analyze_command(const AnalyzeArguments& args) {
 
   analysis::AnalysisOptions options;
   options.skip_strain = args.skip_strain;
+  options.length_strain = args.length_strain;
   std::vector<analysis::RunAnalysis> runs;
   for (const auto& reader : readers) {
     if (!args.quiet) std::fprintf(stderr, "lubdyn: analysing %s (%lld frames, N = %d)\n", reader->path().c_str(),
@@ -37,6 +38,7 @@ int analyze_command(const AnalyzeArguments& args) {
   }
   nlohmann::json summary = analysis::combine_runs(runs);
   summary["skip_strain"] = args.skip_strain;
+  summary["length_strain"] = args.length_strain ? nlohmann::json(*args.length_strain) : nlohmann::json(nullptr);
   summary["analysis_seconds"] = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   const auto files = analysis::write_report(dir, runs, summary);
   if (!args.no_plots) {

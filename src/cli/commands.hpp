@@ -1,5 +1,6 @@
 #pragma once
 // The subcommands behind src/cli/main.cpp.
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -30,6 +31,7 @@ struct AnalyzeArguments {
   bool quiet = false;
   bool no_plots = false;
   double skip_strain = 0.0;
+  std::optional<double> length_strain;
 };
 
 struct CampaignArguments {

@@ -49,6 +49,9 @@ int main(int argc, char** argv) {
   analyze->add_option("--skip", analyze_args.skip_strain,
                       "Leave out the first STRAIN of each trajectory (a transient not covered by the run's warm-up)")
       ->check(CLI::NonNegativeNumber);
+  analyze->add_option("--length", analyze_args.length_strain,
+                      "Use only the STRAIN after the skipped part of each trajectory (an analysis window)")
+      ->check(CLI::PositiveNumber);
 
   lubdyn::cli::CampaignArguments campaign_args;
   CLI::App* campaign = app.add_subcommand("campaign", "Parameter sweeps × seeds on Snakemake (local cores or a cluster)");

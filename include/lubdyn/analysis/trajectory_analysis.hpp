@@ -15,6 +15,7 @@ namespace lubdyn::analysis {
 
 struct AnalysisOptions {
   double skip_strain = 0.0;      // leave out the frames of the first skip_strain (a transient)
+  std::optional<double> length_strain;  // then use only the frames of the next length_strain
   double pair_r_max = 5.0;       // ḡ(r, θ): r from 0 to this
   int pair_r_bins = 60;
   int pair_theta_bins = 36;      // θ ∈ [0°, 180°] about `axis`
@@ -64,6 +65,7 @@ struct RunAnalysis {
   int particles = 0;
   std::int64_t frames = 0;         // frames analysed
   std::int64_t skipped_frames = 0;  // frames left out at the start (AnalysisOptions::skip_strain)
+  std::int64_t dropped_frames = 0;  // frames left out at the end (AnalysisOptions::length_strain)
   double frame_spacing = 0.0;
   double duration = 0.0;
   MsdCurve msd_y, msd_z;
