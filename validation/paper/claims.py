@@ -156,20 +156,6 @@ if all(v is not None for v in at.values()):
     holds = (max(means) - min(means)) / (sum(means) / len(means)) < 0.2
 claim("C12", "at mu = 0.18, D_yy changes little with eps (Fig. 9b)", at, holds, "spread (max - min) / mean below 20%")
 
-# C13: steady state by strain ~20, except rough frictionless at phi = 0.45 (~80).
-steady = {}
-for name, c in CAMPAIGNS.items():
-    for p in c["points"]:
-        if p.get("steady_state_strain") is not None:
-            steady[f"{name}:{p['point']}"] = {"mean": p["steady_state_strain"], "stderr": p.get("steady_state_strain_stderr"),
-                                               "seeds": p["finished"]}
-rough_free = value("fig9a", "steady_state_strain", eps=ROUGH, mu=0.0)
-others = [v["mean"] for k, v in steady.items() if not (k.startswith("fig9a:") and "friction-0_roughness-0.02" in k)]
-holds = None if rough_free is None or not others else (max(others) <= 30.0 and rough_free["mean"] > 40.0)
-claim("C13", "steady state by strain ~20, except rough frictionless spheres at phi = 0.45 (~80)",
-      {"rough_frictionless": rough_free, "largest_other": max(others) if others else None}, holds,
-      "every other point steady by strain 30 (mean over seeds) and the rough frictionless one after 40")
-
 # C14 and C15 from the per-run analyses.
 def runs_of(campaign, **wanted):
     p = point(campaign, **wanted)
@@ -177,6 +163,47 @@ def runs_of(campaign, **wanted):
         return []
     return [json.load(open(f))["runs"][0] for f in sorted(glob.glob(os.path.join(DIR, campaign, "runs", p["point"] + "_seed-*", "analysis.json")))]
 
+
+# C13: steady state by strain ~20, except rough frictionless at phi = 0.45 (~80). The automatic
+# criterion's warm-up is reported, but the test is whether N_c is still drifting after it: the
+# relative change of N_c from the first to the last 20 strain of each run's data (its 5-strain
+# blocks in analysis.json), mean and standard error over the seeds of each point.
+def nc_drift(run):
+    blocks = run["layer_order"].get("N_c") or []
+    starts = run["layer_order"]["strain"]
+    width = starts[1] - starts[0] if len(starts) > 1 else 0.0
+    full = [b for b, t in zip(blocks, starts) if t + width <= run["duration"] + 1e-6]  # whole blocks only
+    k = int(round(20.0 / width)) if width else 0
+    if k == 0 or len(full) < 2 * k:
+        return None
+    return 100.0 * (sum(full[-k:]) / sum(full[:k]) - 1.0)
+
+
+def mean_stderr(values):
+    m = sum(values) / len(values)
+    se = math.sqrt(sum((v - m) ** 2 for v in values) / (len(values) - 1) / len(values)) if len(values) > 1 else None
+    return {"mean": m, "stderr": se, "seeds": len(values)}
+
+
+drift = {}
+for p in CAMPAIGNS["fig9a"]["points"]:
+    runs = [json.load(open(f))["runs"][0] for f in sorted(glob.glob(os.path.join(DIR, "fig9a", "runs", p["point"] + "_seed-*", "analysis.json")))]
+    values = [d for d in map(nc_drift, runs) if d is not None]
+    # A point without runs yet stays in the numbers with 0 seeds, so the verdict is provisional.
+    drift[p["point"]] = mean_stderr(values) if values else {"mean": None, "stderr": None, "seeds": 0}
+ROUGH_FREE = "friction-0_roughness-0.02"
+holds = None
+rf = drift.get(ROUGH_FREE)
+if rf and rf["stderr"] is not None:
+    holds = (abs(rf["mean"]) - 2.0 > 2.0 * rf["stderr"]
+             and all(abs(v["mean"]) < 2.0 for k, v in drift.items() if k != ROUGH_FREE and v["mean"] is not None))
+warmups = {"rough_frictionless": value("fig9a", "steady_state_strain", eps=ROUGH, mu=0.0),
+           "largest_other": max((p["steady_state_strain"] for p in CAMPAIGNS["fig9a"]["points"]
+                                 if p["point"] != ROUGH_FREE and p.get("steady_state_strain") is not None), default=None)}
+claim("C13", "steady state by strain ~20, except rough frictionless spheres at phi = 0.45 (~80)",
+      {"N_c_drift_percent": drift, "automatic_warmup": warmups}, holds,
+      "after the automatic warm-up (15-25 strain), N_c changes by more than 2% (significantly) from the first to the last "
+      "20 strain of the data at the rough frictionless point, and by less than 2% at every other fig9a point")
 
 gamma0 = {f"eps={e:g},mu={m:g}": [r["gamma0_y"] for r in runs_of("fig9a", eps=e, mu=m)] for e in (SMOOTH, ROUGH) for m in (0.0, 0.25)}
 flat = [g for v in gamma0.values() for g in v]
