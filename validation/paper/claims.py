@@ -9,6 +9,7 @@ there yet, and provisional when a verdict rests on fewer than 4 seeds at some po
 prints the table for DIR/README.md. "Significant" means a difference of more
 than twice the combined standard error over seeds.
 """
+import csv
 import glob
 import json
 import math
@@ -210,13 +211,48 @@ flat = [g for v in gamma0.values() for g in v]
 claim("C14", "the diffusive regime starts gamma0 = 30-70 strain after steady state (MSD linear after)", gamma0,
       None if not flat else all(30.0 <= g <= 70.0 for g in flat),
       "every run's gamma0 (analysis.json: where the MSD's local log-slope stays within 0.85-1.15) in [30, 70]")
-shape = {f"eps={e:g},mu={m:g}": [r.get("C_yy_shape") for r in runs_of("fig9a", eps=e, mu=m)] for e in (ROUGH,) for m in (0.0, 0.25)}
+# C15: does C_yy(tau) oscillate? The rough frictionless curve ripples with a period of ~1
+# strain below zero (minima at tau ~0.8, 1.8, 2.9), so sign changes (analysis.json's
+# lobe_alternations, kept in the numbers) miss it. Counted instead: the swings of the curve
+# over tau <= 5, a swing being a move of at least 0.02 (10x the seeds' spread of C_yy at
+# tau = 3-5) before it turns. A decay to a single negative lobe and back is 2 swings; an
+# oscillation is 3 or more. Per run, from the example tables (fig9a/examples/: examples.sh).
+def swings(values, delta=0.02):
+    trend, start, ext, count = 0, values[0], values[0], 0
+    for v in values[1:]:
+        if trend == 0:
+            if abs(v - start) >= delta:
+                trend, ext, count = (1 if v > start else -1), v, 1
+        elif (v - ext) * trend > 0:
+            ext = v
+        elif (ext - v) * trend >= delta:
+            trend, start, ext, count = -trend, ext, v, count + 1
+    return count
+
+
+def c_yy_swings(eps, mu):
+    path = os.path.join(DIR, "fig9a", "examples", f"eps-{eps:g}_mu-{mu:g}", "velocity_autocorrelation.csv")
+    if not os.path.exists(path):
+        return []
+    curves = {}
+    for row in csv.DictReader(open(path)):
+        if float(row["lag"]) <= 5.0 + 1e-9:
+            curves.setdefault(row["run"], []).append(float(row["C_yy"]))
+    return [swings(c) for c in curves.values()]
+
+
+shape = {f"eps={e:g},mu={m:g}": {"swings": c_yy_swings(e, m),
+                                 "sign_alternations": [(r.get("C_yy_shape") or {}).get("lobe_alternations")
+                                                       for r in runs_of("fig9a", eps=e, mu=m)]}
+         for e, m in ((ROUGH, 0.0), (ROUGH, 0.25), (SMOOTH, 0.0))}
 holds = None
-if all(shape.values()) and all(all(s is not None for s in v) for v in shape.values()):
-    osc = lambda runs: sum(s["lobe_alternations"] >= 2 for s in runs) > len(runs) / 2
-    holds = osc(shape["eps=0.02,mu=0"]) and not osc(shape["eps=0.02,mu=0.25"])
+rough_free, rough_25 = shape["eps=0.02,mu=0"]["swings"], shape["eps=0.02,mu=0.25"]["swings"]
+if rough_free and rough_25:
+    osc = lambda counts: sum(c >= 3 for c in counts) > len(counts) / 2
+    holds = osc(rough_free) and not osc(rough_25)
 claim("C15", "C_yy oscillates for rough frictionless spheres and not at mu = 0.25 (Fig. 8)", shape, holds,
-      "most seeds' C_yy alternate between lobes beyond +-0.05 at least twice for tau <= 5 at mu = 0, not at mu = 0.25")
+      "most seeds' C_yy(tau <= 5) swing 3 or more times by at least 0.02 at mu = 0 (an oscillation), and not at mu = 0.25 "
+      "(a decay to one negative lobe and back is 2 swings)")
 
 json.dump({"claims": claims}, open(os.path.join(DIR, "claims.json"), "w"), indent=1)
 print("| claim | the paper | holds | test |")
