@@ -94,6 +94,25 @@ TEST(Campaign, ExpansionOfProductsZipsAndSeeds) {
   for (std::size_t k = 0; k < campaign.runs.size(); ++k) EXPECT_EQ(again.runs[k].name, campaign.runs[k].name);
 }
 
+// The base's output keys other than dir reach every run (each run gets its own dir from the
+// campaign): a base asking for contacts and no velocities must not run with the defaults.
+TEST(Campaign, BaseOutputKeysOtherThanDirReachTheRuns) {
+  const auto dir = testing::scratch_directory("campaign-output-keys");
+  auto base = tiny_base();
+  base["output"] = {{"dir", "somewhere"}, {"contacts", true}, {"velocities", false}};
+  testing::write_text(dir / "c.json", nlohmann::json({{"base", base}, {"seeds", 2}}).dump());
+  const auto campaign = io::load_campaign((dir / "c.json").string());
+  ASSERT_EQ(campaign.runs.size(), 2u);
+  for (const auto& r : campaign.runs) {
+    EXPECT_FALSE(r.config["output"].contains("dir")) << r.name;
+    EXPECT_EQ(r.config["output"]["contacts"], true) << r.name;
+    EXPECT_EQ(r.config["output"]["velocities"], false) << r.name;
+  }
+  base["output"] = {{"dir", "somewhere"}};  // nothing left but the dir: no output section
+  testing::write_text(dir / "d.json", nlohmann::json({{"base", base}}).dump());
+  EXPECT_FALSE(io::load_campaign((dir / "d.json").string()).runs.front().config.contains("output"));
+}
+
 // A nested key sweeps a key of a nested section (particles.radii): the runs are named by
 // its last component, and each run's radii hold the swept value next to the base's others.
 TEST(Campaign, NestedKeysSweepNestedSections) {

@@ -182,7 +182,12 @@ Campaign load_campaign(const std::string& path) {
       run.parameters = parameters;
       run.config = point_config;
       set_config_key(run.config, "particles.seed", seed);
-      run.config.erase("output");
+      // The campaign gives each run its own output.dir; the base's other output keys
+      // (velocities, contacts) are the runs' own and stay.
+      if (run.config.contains("output") && run.config["output"].is_object()) {
+        run.config["output"].erase("dir");
+        if (run.config["output"].empty()) run.config.erase("output");
+      }
       try {
         parse_run_config(run.config, path + " (run " + run.name + ")");
       } catch (const ConfigError& e) {
