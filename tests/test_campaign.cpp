@@ -304,6 +304,17 @@ TEST_F(CampaignCli, RunsAggregatesAndRerunsNothing) {
   ASSERT_EQ(r.status, 0) << r.err;
   EXPECT_EQ(stamp, fs::last_write_time(dir / "a" / "runs" / "friction-0_seed-1" / "summary.json"));
   EXPECT_EQ(r.err.find("rule run:"), std::string::npos) << "a finished run was run again";
+  // A config rewritten after its run finished (here made to differ from what expansion
+  // writes, as another lubdyn version's expansion would) leaves the finished run alone, also
+  // where Snakemake has no record of the run (runs copied in from another campaign, or the
+  // directory moved: then only file times count).
+  const fs::path config = dir / "a" / "configs" / "friction-0_seed-1.json";
+  testing::write_text(config, read_text(config) + "\n");
+  fs::remove_all(dir / "a" / ".snakemake" / "metadata");
+  r = testing::run_lubdyn("campaign " + file.string() + " --jobs 2 --out " + (dir / "a").string(), dir);
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_EQ(stamp, fs::last_write_time(dir / "a" / "runs" / "friction-0_seed-1" / "summary.json"));
+  EXPECT_EQ(r.err.find("rule run:"), std::string::npos) << "a finished run was redone after its config changed";
 
   // The same campaign under plain snakemake gives the same table.
   const std::string plain = "cd " + (dir / "b").string() + " && snakemake --snakefile " LUBDYN_SOURCE_DIR
