@@ -42,6 +42,7 @@ add_library(lubdyn_core
   io/checkpoint.cpp
   io/h5md_reader.cpp
   io/campaign.cpp
+  io/campaign_reuse.cpp
   analysis/diffusion.cpp
   analysis/trajectory_analysis.cpp
   analysis/analysis_report.cpp

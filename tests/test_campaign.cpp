@@ -19,6 +19,7 @@
 #include "cli_helpers.hpp"
 #include "lubdyn/analysis/campaign_table.hpp"
 #include "lubdyn/io/campaign.hpp"
+#include "lubdyn/io/campaign_reuse.hpp"
 #include "lubdyn/io/config_reader.hpp"
 #include "lubdyn/io/output_files.hpp"
 
@@ -367,6 +368,59 @@ TEST_F(CampaignCli, KilledCampaignResumesWithSameTable) {
   ASSERT_EQ(r.status, 0) << r.err;
   EXPECT_EQ(stamp, fs::last_write_time(finished)) << "a finished run was redone: " << finished;
   EXPECT_EQ(table_without_timing(dir / "whole" / "campaign.csv"), table_without_timing(dir / "killed" / "campaign.csv"));
+}
+
+// Which configs are the same run: output.dir aside, and an output key absent on one side
+// equal to its default on the other; any other difference is another run.
+TEST(Campaign, SameRunConfigSetsOnlyTheOutputDirAside) {
+  auto a = tiny_base(), b = tiny_base();
+  a["output"] = {{"dir", "runs/x"}};
+  b["output"] = {{"dir", "runs/y"}, {"velocities", true}};
+  EXPECT_TRUE(io::same_run_config(a, b));
+  b["output"]["contacts"] = true;
+  EXPECT_FALSE(io::same_run_config(a, b));
+  b = tiny_base();
+  b["contact"]["friction"] = 0.25;
+  EXPECT_FALSE(io::same_run_config(a, b));
+}
+
+// --reuse: a second campaign whose point friction-0.5 is the first's under another name gets
+// that run copied (the same files, not run again) and runs only its other point; a run
+// directory already there is never overwritten; a directory that is not a campaign is named.
+TEST_F(CampaignCli, ReusesFinishedRunsOfAnotherCampaign) {
+  const auto dir = testing::scratch_directory("campaign-reuse");
+  auto first = nlohmann::json({{"base", tiny_base()}, {"product", {{"contact.friction", {0.0, 0.5}}}}, {"seeds", 1}});
+  testing::write_text(dir / "first.json", first.dump());
+  ASSERT_EQ(testing::run_lubdyn("campaign " + (dir / "first.json").string() + " --jobs 2 --quiet --out " + (dir / "a").string(), dir).status, 0);
+  // Same configs, other names: the tolerance is swept at the base's own value.
+  auto second = nlohmann::json({{"base", tiny_base()},
+                                {"product", {{"contact.friction", {0.5, 1.0}}, {"solver.tolerance", {1e-8}}}},
+                                {"seeds", 1}});
+  testing::write_text(dir / "second.json", second.dump());
+  const fs::path source = dir / "a" / "runs" / "friction-0.5_seed-1" / "summary.json";
+  const fs::path copied = dir / "b" / "runs" / "friction-0.5_tolerance-1e-08_seed-1" / "summary.json";
+  auto r = testing::run_lubdyn("campaign " + (dir / "second.json").string() + " --jobs 2 --out " + (dir / "b").string() +
+                                   " --reuse " + (dir / "a").string(), dir);
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_NE(r.err.find("copied 1 finished run(s)"), std::string::npos) << r.err;
+  ASSERT_TRUE(fs::exists(copied));
+  EXPECT_EQ(read_text(copied), read_text(source));
+  EXPECT_FALSE(fs::exists(dir / "b" / "runs" / "friction-0.5_tolerance-1e-08_seed-1.partial"));
+  EXPECT_TRUE(fs::exists(dir / "b" / "runs" / "friction-1_tolerance-1e-08_seed-1" / "summary.json"));
+  const auto table = nlohmann::json::parse(read_text(dir / "b" / "campaign.json"));
+  for (const auto& p : table["points"]) EXPECT_EQ(p["finished"], 1) << p["point"];
+  // Again: both runs are there, nothing is copied or run.
+  const auto stamp = fs::last_write_time(copied);
+  r = testing::run_lubdyn("campaign " + (dir / "second.json").string() + " --jobs 2 --out " + (dir / "b").string() +
+                              " --reuse " + (dir / "a").string(), dir);
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_NE(r.err.find("copied 0 finished run(s)"), std::string::npos) << r.err;
+  EXPECT_EQ(r.err.find("rule run:"), std::string::npos) << r.err;
+  EXPECT_EQ(stamp, fs::last_write_time(copied));
+  r = testing::run_lubdyn("campaign expand " + (dir / "second.json").string() + " --out " + (dir / "c").string() +
+                              " --reuse " + (dir / "nowhere").string(), dir);
+  EXPECT_NE(r.status, 0);
+  EXPECT_NE(r.err.find("nowhere/manifest.json: cannot be read"), std::string::npos) << r.err;
 }
 
 TEST_F(CampaignCli, FailingRunIsIsolatedAndReported) {

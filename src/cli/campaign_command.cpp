@@ -12,6 +12,7 @@
 #include "commands.hpp"
 #include "lubdyn/analysis/campaign_table.hpp"
 #include "lubdyn/io/campaign.hpp"
+#include "lubdyn/io/campaign_reuse.hpp"
 #include "lubdyn/io/output_files.hpp"
 
 namespace lubdyn::cli {
@@ -41,6 +42,13 @@ std::string own_executable() {
 
 std::string quoted(const std::string& s) { return "'" + s + "'"; }
 
+void copy_shared_runs(const io::Campaign& c, const std::string& dir, const std::string& other, bool quiet) {
+  const auto reused = io::reuse_finished_runs(c, dir, other);
+  if (quiet) return;
+  std::fprintf(stderr, "lubdyn: copied %zu finished run(s) from %s\n", reused.size(), other.c_str());
+  for (const auto& r : reused) std::fprintf(stderr, "  %s <- %s\n", r.to.c_str(), r.from.c_str());
+}
+
 }  // namespace
 
 int campaign_expand(const CampaignArguments& args) {
@@ -64,6 +72,7 @@ int campaign_expand(const CampaignArguments& args) {
   }
   write_if_changed(fs::path(dir) / "manifest.json", manifest.dump(2) + "\n");
   if (!args.quiet) std::fprintf(stderr, "lubdyn: %zu run configs and manifest.json in %s\n", c.runs.size(), dir.c_str());
+  if (!args.reuse.empty()) copy_shared_runs(c, dir, args.reuse, args.quiet);
   return 0;
 }
 
@@ -85,9 +94,11 @@ int campaign_run(const CampaignArguments& args) {
   CampaignArguments expand = args;
   expand.dry_run = false;
   expand.quiet = true;
+  expand.reuse.clear();  // copied below, where the messages are not silenced
   const std::string dir = args.out.empty() ? c.output : args.out;
   expand.out = dir;
   campaign_expand(expand);
+  if (!args.reuse.empty() && !args.dry_run) copy_shared_runs(c, dir, args.reuse, args.quiet);
   const fs::path snakefile = fs::path(LUBDYN_SOURCE_DIR) / "workflow" / "Snakefile";
   std::string command = "snakemake --snakefile " + quoted(snakefile.string()) + " --directory " + quoted(dir) +
                         " --cores " + std::to_string(args.jobs) +

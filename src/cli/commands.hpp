@@ -38,6 +38,7 @@ struct CampaignArguments {
   std::string campaign;   // CAMPAIGN.json (front end and expand)
   std::string directory;  // aggregate
   std::string out;
+  std::string reuse;      // another campaign directory whose finished runs are copied
   int jobs = 1;
   bool dry_run = false;
   bool quiet = false;

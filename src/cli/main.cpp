@@ -59,11 +59,15 @@ int main(int argc, char** argv) {
   campaign->add_option("campaign", campaign_args.campaign, "Campaign JSON (configs/campaigns/README.md)");
   campaign->add_option("--out", campaign_args.out, "Campaign directory (overrides the campaign's \"output\")");
   campaign->add_option("--jobs,-j", campaign_args.jobs, "Runs at once (Snakemake --cores)")->check(CLI::PositiveNumber);
+  campaign->add_option("--reuse", campaign_args.reuse,
+                       "Copy the finished runs of this other campaign directory whose configs are this campaign's");
   campaign->add_flag("--dry-run", campaign_args.dry_run, "Show what would run");
   campaign->add_flag("--quiet,-q", campaign_args.quiet, "Less output");
   CLI::App* expand = campaign->add_subcommand("expand", "Write one run config per state point and seed, and manifest.json");
   expand->add_option("campaign", campaign_args.campaign, "Campaign JSON")->required();
   expand->add_option("--out", campaign_args.out, "Campaign directory");
+  expand->add_option("--reuse", campaign_args.reuse,
+                     "Copy the finished runs of this other campaign directory whose configs are this campaign's");
   expand->add_flag("--dry-run", campaign_args.dry_run, "List the runs, write nothing");
   expand->add_flag("--quiet,-q", campaign_args.quiet, "No messages");
   CLI::App* aggregate = campaign->add_subcommand("aggregate", "campaign.csv / campaign.json: means and standard errors over seeds");
