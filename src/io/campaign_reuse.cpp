@@ -39,8 +39,10 @@ std::vector<ReusedRun> reuse_finished_runs(const Campaign& campaign, const std::
   std::vector<std::pair<std::string, nlohmann::json>> finished;
   for (const auto& run : manifest.at("runs")) {
     const std::string name = run.at("name").get<std::string>();
-    if (fs::exists(from_dir / "runs" / name / "summary.json"))
-      finished.emplace_back(name, read_json(from_dir / run.at("config").get<std::string>()));
+    if (!fs::exists(from_dir / "runs" / name / "summary.json")) continue;
+    const fs::path file = from_dir / run.at("config").get<std::string>();
+    finished.emplace_back(name, read_json(file));
+    parse_run_config(finished.back().second, file.string());  // a config this lubdyn cannot read is named here
   }
   std::vector<ReusedRun> reused;
   for (const auto& run : campaign.runs) {
