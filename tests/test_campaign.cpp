@@ -420,7 +420,7 @@ TEST_F(CampaignCli, ReusesFinishedRunsOfAnotherCampaign) {
   r = testing::run_lubdyn("campaign expand " + (dir / "second.json").string() + " --out " + (dir / "c").string() +
                               " --reuse " + (dir / "nowhere").string(), dir);
   EXPECT_NE(r.status, 0);
-  EXPECT_NE(r.err.find("nowhere/manifest.json: cannot be read"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("nowhere/manifest.json: cannot open file"), std::string::npos) << r.err;
 }
 
 TEST_F(CampaignCli, FailingRunIsIsolatedAndReported) {

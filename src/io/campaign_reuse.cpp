@@ -1,27 +1,13 @@
 #include "lubdyn/io/campaign_reuse.hpp"
 
 #include <filesystem>
-#include <fstream>
-#include <stdexcept>
 
+#include "lubdyn/io/config_reader.hpp"
 #include "lubdyn/io/run_config.hpp"
 
 namespace lubdyn::io {
-namespace {
 
 namespace fs = std::filesystem;
-
-nlohmann::json read_json(const fs::path& path) {
-  std::ifstream in(path);
-  if (!in) throw std::runtime_error(path.string() + ": cannot be read");
-  try {
-    return nlohmann::json::parse(in);
-  } catch (const nlohmann::json::parse_error& e) {
-    throw std::runtime_error(path.string() + ": not JSON (" + e.what() + ")");
-  }
-}
-
-}  // namespace
 
 bool same_run_config(const nlohmann::json& a, const nlohmann::json& b) {
   nlohmann::json x = a, y = b;
@@ -34,14 +20,14 @@ bool same_run_config(const nlohmann::json& a, const nlohmann::json& b) {
 
 std::vector<ReusedRun> reuse_finished_runs(const Campaign& campaign, const std::string& dir, const std::string& other) {
   const fs::path from_dir(other), to_dir(dir);
-  const nlohmann::json manifest = read_json(from_dir / "manifest.json");
+  const nlohmann::json manifest = read_json_file((from_dir / "manifest.json").string());
   // The other campaign's finished runs and their configs.
   std::vector<std::pair<std::string, nlohmann::json>> finished;
   for (const auto& run : manifest.at("runs")) {
     const std::string name = run.at("name").get<std::string>();
     if (!fs::exists(from_dir / "runs" / name / "summary.json")) continue;
     const fs::path file = from_dir / run.at("config").get<std::string>();
-    finished.emplace_back(name, read_json(file));
+    finished.emplace_back(name, read_json_file(file.string()));
     parse_run_config(finished.back().second, file.string());  // a config this lubdyn cannot read is named here
   }
   std::vector<ReusedRun> reused;

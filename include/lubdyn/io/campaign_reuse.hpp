@@ -21,7 +21,7 @@ bool same_run_config(const nlohmann::json& a, const nlohmann::json& b);
 /// `other` whose config (`other`/configs/NAME.json, as its manifest lists them) is the same
 /// run as one of `campaign`'s that `dir` has not started. Each copy goes to a temporary name
 /// first and is renamed when complete, so an interrupted copy is never taken for a finished
-/// run. Throws std::runtime_error naming the file when `other` is not a campaign directory.
+/// run. Throws ConfigError naming the file when `other` is not a campaign directory.
 std::vector<ReusedRun> reuse_finished_runs(const Campaign& campaign, const std::string& dir, const std::string& other);
 
 }  // namespace lubdyn::io
