@@ -10,20 +10,18 @@
 Usage: /usr/bin/python3 validation/paper/layering/windows.py
 """
 import json
-import math
 import pathlib
+
+from summarize import LAYERED_S as LAYERED, mean_se  # the same threshold and errors as layering.md
 
 HERE = pathlib.Path(__file__).resolve().parent
 KEYS = [("D_yy", "D_yy", 4), ("D_zz", "D_zz", 4), ("N_c", "N_c", 3), ("σ_U²", "sigma2_Uy", 4),
         ("σ_Ω²", "sigma2_Omega", 4), ("S_max", "S_max", 1)]
-LAYERED = 30.0  # summarize.py's threshold on a block's mean layer order
 
 
-def mean_se(values):
-    m = sum(values) / len(values)
-    if len(values) < 2:
-        return m, float("nan")
-    return m, math.sqrt(sum((v - m) ** 2 for v in values) / (len(values) - 1) / len(values))
+def pm(m, se, digits):
+    """mean ± standard error (the mean alone where one value gives no error)."""
+    return f"{m:.{digits}f}" if se is None else f"{m:.{digits}f} ± {se:.{digits}f}"
 
 
 def windows(kind):
@@ -47,10 +45,9 @@ def warmup_section():
         runs = w[start]
         cells, changes = [], []
         for _, key, digits in KEYS:
-            m, se = mean_se([r[key] for r in runs.values()])
-            cells.append(f"{m:.{digits}f} ± {se:.{digits}f}")
+            cells.append(pm(*mean_se([r[key] for r in runs.values()]), digits))
             d, dse = mean_se([100 * (r[key] / first[name][key] - 1) for name, r in runs.items()])
-            changes.append(f"{d:+.1f} ± {dse:.1f}")
+            changes.append(f"{d:+.1f}" if dse is None else f"{d:+.1f} ± {dse:.1f}")
         span = f"| {start}–{start + 100} | {len(runs)} | "
         absolute.append(span + " | ".join(cells) + " |")
         if start != starts[0]:
@@ -77,9 +74,8 @@ def stretches_section():
         if not group:
             return f"| {label} | 0 | – | – | – | – |"
         runs = sorted({g[0].rsplit("-", 1)[1] for g in group})
-        cells = [f"{m:.4f} ± {se:.4f}" for m, se in (mean_se([g[k] for g in group]) for k in (2, 3))]
-        nc, nc_se = mean_se([g[4] for g in group])
-        return f"| {label} | {len(group)} | {', '.join(runs)} | {cells[0]} | {cells[1]} | {nc:.3f} ± {nc_se:.3f} |"
+        d_yy, d_zz, nc = (mean_se([g[k] for g in group]) for k in (2, 3, 4))
+        return f"| {label} | {len(group)} | {', '.join(runs)} | {pm(*d_yy, 4)} | {pm(*d_zz, 4)} | {pm(*nc, 3)} |"
 
     return ("\n## Layered and unlayered stretches\n\nWindows of 25 strain from strain 50, past the early "
             "transient in which every run diffuses fastest. A window is layered when its mean layer order "
