@@ -317,14 +317,14 @@ RunAnalysis analyze_trajectory(const io::H5mdReader& reader, const AnalysisOptio
   }
   if (const auto nc = reader.observable("contacts_per_particle")) {
     // Sampled with the frames (one value per frame) unless a foreign file says otherwise.
-    const bool per_frame = nc->size() == static_cast<std::size_t>(reader.frames());
-    const std::size_t from = per_frame ? static_cast<std::size_t>(first) : 0;
-    const std::size_t until = per_frame ? static_cast<std::size_t>(end) : nc->size();
+    const bool one_per_frame = nc->size() == static_cast<std::size_t>(reader.frames());
+    const std::size_t from = one_per_frame ? static_cast<std::size_t>(first) : 0;
+    const std::size_t until = one_per_frame ? static_cast<std::size_t>(end) : nc->size();
     double sum = 0;
     for (std::size_t k = from; k < until; ++k) sum += (*nc)[k];
     if (until > from) r.contacts_per_particle = sum / static_cast<double>(until - from);
     // Next to the layer order, over the same blocks of frames: whether contacts follow layers.
-    if (per_frame && !r.layer_order.strain.empty()) {
+    if (one_per_frame && !r.layer_order.strain.empty()) {
       const std::size_t per_block = frames_per_block(r.frame_spacing, o.layer_block_strain);
       for (std::size_t b = from; b < until; b += per_block) {
         const std::size_t to = std::min(until, b + per_block);

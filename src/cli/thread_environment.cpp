@@ -38,12 +38,13 @@ void ensure_thread_environment(int threads, char** argv) {
   // Both are read as the libraries load, so both must be set before the process starts: an
   // OMP_THREAD_LIMIT of the user's is kept, but without OPENBLAS_NUM_THREADS OpenBLAS would
   // still start a pool that spins on the cores (set by the user or by us before: no exec).
-  const bool omp_set = std::getenv("OMP_THREAD_LIMIT") != nullptr;
-  if (omp_set && std::getenv("OPENBLAS_NUM_THREADS") != nullptr) return;
-  const std::string value = omp_set ? std::getenv("OMP_THREAD_LIMIT") : std::to_string(threads);
-  if (!omp_set) setenv("OMP_THREAD_LIMIT", value.c_str(), 1);
+  const char* user_limit = std::getenv("OMP_THREAD_LIMIT");
+  const bool user_blas = std::getenv("OPENBLAS_NUM_THREADS") != nullptr;
+  if (user_limit && user_blas) return;
+  const std::string value = user_limit ? user_limit : std::to_string(threads);
+  if (!user_limit) setenv("OMP_THREAD_LIMIT", value.c_str(), 1);
   // One OpenBLAS thread whatever N (see mobility::set_solver_threads).
-  if (std::getenv("OPENBLAS_NUM_THREADS") == nullptr) setenv("OPENBLAS_NUM_THREADS", "1", 1);
+  if (!user_blas) setenv("OPENBLAS_NUM_THREADS", "1", 1);
   widen_affinity_to_all_places();
   execv("/proc/self/exe", argv);
   std::fprintf(stderr, "lubdyn: warning: could not re-execute with OMP_THREAD_LIMIT=%s; "
