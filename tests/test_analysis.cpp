@@ -385,6 +385,8 @@ TEST(AnalysisCli, ForeignPositionsOnlyFile) {
   for (const char* key : {"sigma2_Uy", "sigma2_Omega", "N_c"}) EXPECT_TRUE(j.at(key).is_null()) << key;
   for (const char* key : {"D_yy", "D_yy_stderr", "D_zz", "D_zz_stderr", "gamma0", "S_max", "n_runs"})
     EXPECT_TRUE(j.contains(key)) << key;
+  // The trajectory is named relative to the analysis folder, not by this machine's path.
+  EXPECT_EQ(j.at("runs").at(0).at("path").get<std::string>(), "../foreign.h5");
   const auto bad = testing::run_lubdyn("analyze --quiet " + (dir / "missing.h5").string(), dir);
   EXPECT_EQ(bad.status, 2);
   EXPECT_NE(bad.err.find("missing.h5: cannot open"), std::string::npos) << bad.err;

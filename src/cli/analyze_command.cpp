@@ -35,6 +35,9 @@ int analyze_command(const AnalyzeArguments& args) {
     if (!args.quiet) std::fprintf(stderr, "lubdyn: analysing %s (%lld frames, N = %d)\n", reader->path().c_str(),
                                   static_cast<long long>(reader->frames()), reader->particles());
     runs.push_back(analysis::analyze_trajectory(*reader, options));
+    // Relative to the analysis folder, so that analysis.json still names its trajectory when
+    // the run directory is moved or committed elsewhere.
+    runs.back().path = fs::relative(fs::absolute(reader->path()), fs::absolute(dir)).generic_string();
   }
   nlohmann::json summary = analysis::combine_runs(runs);
   summary["skip_strain"] = args.skip_strain;
