@@ -9,12 +9,13 @@ there yet, and provisional when a verdict rests on fewer than 4 seeds at some po
 prints the table for DIR/README.md. "Significant" means a difference of more
 than twice the combined standard error over seeds.
 """
-import csv
 import glob
 import json
 import math
 import os
 import sys
+
+from run_stats import c_yy_swings, mean_se, read_c_yy
 
 DIR = sys.argv[1] if len(sys.argv) > 1 else os.path.dirname(os.path.abspath(__file__))
 SMOOTH, ROUGH = 0.002, 0.02
@@ -181,8 +182,7 @@ def nc_drift(run):
 
 
 def mean_stderr(values):
-    m = sum(values) / len(values)
-    se = math.sqrt(sum((v - m) ** 2 for v in values) / (len(values) - 1) / len(values)) if len(values) > 1 else None
+    m, se = mean_se(values)
     return {"mean": m, "stderr": se, "seeds": len(values)}
 
 
@@ -214,37 +214,30 @@ claim("C14", "the diffusive regime starts gamma0 = 30-70 strain after steady sta
 # C15: does C_yy(tau) oscillate? The rough frictionless curve ripples with a period of ~1
 # strain below zero (minima at tau ~0.8, 1.8, 2.9), so sign changes (analysis.json's
 # lobe_alternations, kept in the numbers) miss it. Counted instead: the swings of the curve
-# over tau <= 5, a swing being a move of at least 0.02 (10x the seeds' spread of C_yy at
-# tau = 3-5) before it turns. A decay to a single negative lobe and back is 2 swings; an
-# oscillation is 3 or more. Per run, from the example tables (fig9a/examples/: examples.sh).
-def swings(values, delta=0.02):
-    trend, start, ext, count = 0, values[0], values[0], 0
-    for v in values[1:]:
-        if trend == 0:
-            if abs(v - start) >= delta:
-                trend, ext, count = (1 if v > start else -1), v, 1
-        elif (v - ext) * trend > 0:
-            ext = v
-        elif (ext - v) * trend >= delta:
-            trend, start, ext, count = -trend, ext, v, count + 1
-    return count
+# over tau <= 5 (run_stats.c_yy_swings: moves of at least 0.02, 10x the seeds' spread of C_yy
+# at tau = 3-5, before it turns). A decay to a single negative lobe and back is 2 swings; an
+# oscillation is 3 or more. Per run, from runs/NAME/c_yy.csv (collect.sh).
+def c_yy_swings_of(folder, pattern):
+    return [c_yy_swings(read_c_yy(f)) for f in sorted(glob.glob(os.path.join(DIR, folder, "runs", pattern, "c_yy.csv")))]
 
 
-def c_yy_swings(eps, mu):
-    path = os.path.join(DIR, "fig9a", "examples", f"eps-{eps:g}_mu-{mu:g}", "velocity_autocorrelation.csv")
-    if not os.path.exists(path):
-        return []
-    curves = {}
-    for row in csv.DictReader(open(path)):
-        if float(row["lag"]) <= 5.0 + 1e-9:
-            curves.setdefault(row["run"], []).append(float(row["C_yy"]))
-    return [swings(c) for c in curves.values()]
+def fig9a_swings(eps, mu):
+    p = point("fig9a", eps=eps, mu=mu)
+    return c_yy_swings_of("fig9a", p["point"] + "_seed-*") if p else []
 
 
-shape = {f"eps={e:g},mu={m:g}": {"swings": c_yy_swings(e, m),
+shape = {f"eps={e:g},mu={m:g}": {"swings": fig9a_swings(e, m),
                                  "sign_alternations": [(r.get("C_yy_shape") or {}).get("lobe_alternations")
                                                        for r in runs_of("fig9a", eps=e, mu=m)]}
          for e, m in ((ROUGH, 0.0), (ROUGH, 0.25), (SMOOTH, 0.0))}
+# The same count on layering/'s 200-strain runs at eps = 2e-2 (seeds 5-8 from placement, and the
+# runs from sheared starts), with how much of each run was layered: whether the ripple follows
+# the layers. Reported beside the verdict, which rests on fig9a's runs.
+LAYERING_RUNS = {"mu=0,from_placement": ("layering/placement", "friction-0_dt-0.001_seed-*"),
+                 "mu=0,from_sheared_starts": ("layering/start", "initial_state-*"),
+                 "mu=0.1,from_placement": ("layering/placement", "friction-0.1_dt-0.001_seed-*"),
+                 "mu=0.25,from_placement": ("layering/placement", "friction-0.25_dt-0.001_seed-*")}
+shape["layering_runs_200_strain"] = {k: c_yy_swings_of(*v) for k, v in LAYERING_RUNS.items()}
 holds = None
 rough_free, rough_25 = shape["eps=0.02,mu=0"]["swings"], shape["eps=0.02,mu=0.25"]["swings"]
 if rough_free and rough_25:

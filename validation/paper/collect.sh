@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Copy a campaign's small results into the repository: for every finished and analysed run,
-# runs/NAME/summary.json and runs/NAME/analysis.json; then campaign.csv and campaign.json as
+# runs/NAME/summary.json, runs/NAME/analysis.json and runs/NAME/c_yy.csv (C_yy(tau) for
+# tau <= 5 from analysis/velocity_autocorrelation.csv, ~1 kB); then campaign.csv and campaign.json as
 # `lubdyn campaign aggregate` wrote them. Trajectories and checkpoints stay where they are.
 # Usage: bash validation/paper/collect.sh CAMPAIGN_DIR DEST    (e.g. DEST = validation/paper/fig3b)
 set -euo pipefail
@@ -14,6 +15,10 @@ for run in "$src"/runs/*/; do
   mkdir -p "$dest/runs/$name"
   cp "$run/summary.json" "$dest/runs/$name/summary.json"
   cp "$run/analysis/analysis.json" "$dest/runs/$name/analysis.json"
+  if [ -f "$run/analysis/velocity_autocorrelation.csv" ]; then
+    awk -F, 'NR == 1 || $2 <= 5.0000001 { print $2 "," $3 }' "$run/analysis/velocity_autocorrelation.csv" \
+      > "$dest/runs/$name/c_yy.csv"
+  fi
   copied=$((copied + 1))
 done
 for f in campaign.csv campaign.json; do

@@ -36,21 +36,14 @@ import sys
 
 HERE = pathlib.Path(__file__).resolve().parent
 PAPER = HERE.parent
+sys.path.insert(0, str(PAPER))
+from run_stats import c_yy_swings, mean_se, read_c_yy  # noqa: E402  (shared with claims.py)
+
 LAYERED_S = 30.0
 FIG9A_STATES = {(0.02, 0.0), (0.02, 0.25), (0.002, 0.0)}  # (eps, mu) of fig9a taken in
 NAME = re.compile(r"friction-(?P<mu>[0-9.]+)_(?:roughness-(?P<eps>[0-9.]+)|dt-(?P<dt>[0-9.]+))_seed-(?P<seed>\d+)$")
 # start_campaign.json's runs (eps = 2e-2, mu = 0), numbered by the start frame they begin from
 START = re.compile(r"initial_state-rough-mu-0\.5-run-(?P<seed>\d+)_seed-\d+$")
-
-
-def mean_se(values):
-    n = len(values)
-    if n == 0:
-        return None, None
-    m = sum(values) / n
-    if n < 2:
-        return m, None
-    return m, math.sqrt(sum((v - m) ** 2 for v in values) / (n - 1) / n)
 
 
 def whole_blocks(run):
@@ -108,6 +101,8 @@ def read_run(folder, source):
         "D_yy": run["D_yy"], "D_zz": run["D_zz"], "quarters": quarters,
         "N_c_blocks": {"layered": nc_layered, "unlayered": nc_unlayered} if contacts else None,
         "cpu_seconds": summary.get("cpu_seconds"),
+        # C_yy's swings over tau <= 5 (run_stats.c_yy_swings; 3 or more is an oscillation)
+        "C_yy_swings": c_yy_swings(read_c_yy(folder / "c_yy.csv")) if (folder / "c_yy.csv").is_file() else None,
     }
 
 
@@ -176,12 +171,15 @@ def markdown(groups, runs, base):
             f"{fmt(g['D_yy_unlayered_runs'])} | {fmt(g['D_yy_layered_quarters'])} ({g['D_yy_layered_quarters'][2]}) | "
             f"{fmt(g['D_yy_unlayered_quarters'])} ({g['D_yy_unlayered_quarters'][2]}) | "
             f"{fmt(g['N_c_layered_blocks'], 3)} | {fmt(g['N_c_unlayered_blocks'], 3)} |")
-    lines += ["", "| run | source | strain | S_max (λ) | largest block (at strain) | time layered | D_yy | D_zz |",
-              "|---|---|---|---|---|---|---|---|"]
+    lines += ["", "C_yy swings: turns of C_yy(τ ≤ 5) by at least 0.02 (2: a decay to one negative lobe and back; "
+              "3 or more: an oscillation, claim C15).", "",
+              "| run | source | strain | S_max (λ) | largest block (at strain) | time layered | D_yy | D_zz | C_yy swings |",
+              "|---|---|---|---|---|---|---|---|---|"]
     for r in runs:
         lines.append(f"| {r['name']} | {r['source']} | {r['strain'][0]:g}–{r['strain'][1]:g} | "
                      f"{r['S_max']:.1f} ({r['S_max_wavelength']:.2f}) | {r['peak_block']['S_peak']:.1f} "
-                     f"({r['peak_block']['strain']:g}) | {r['layered_fraction']:.2f} | {r['D_yy']:.4f} | {r['D_zz']:.4f} |")
+                     f"({r['peak_block']['strain']:g}) | {r['layered_fraction']:.2f} | {r['D_yy']:.4f} | {r['D_zz']:.4f} | "
+                     f"{'–' if r['C_yy_swings'] is None else r['C_yy_swings']} |")
     return "\n".join(lines) + "\n"
 
 
