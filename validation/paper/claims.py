@@ -47,6 +47,11 @@ def value(campaign, key, **wanted):
     return {"mean": p[key], "stderr": p[key + "_stderr"], "seeds": p["finished"]}
 
 
+def mean_stderr(values):
+    m, se = mean_se(values)
+    return {"mean": m, "stderr": se, "seeds": len(values)}
+
+
 def greater(a, b):
     """a significantly above b: True / False, None without data."""
     if a is None or b is None:
@@ -142,6 +147,23 @@ if all(v is not None for v in s_max.values()):
     drop = s_max["mu=0"]["mean"] / s_max["mu=0.25"]["mean"]
     level = all(0.5 < s_max[f"mu={m:g}"]["mean"] / s_max["mu=0.25"]["mean"] < 2.0 for m in (0.5, 0.75, 1.0))
     holds = drop > 10.0 and level
+# The same fall on layering/'s 200-strain runs from placement (seeds 5-8, the same placements at
+# each mu), beside the verdict, which rests on fig9a: S_max at mu = 0 is dominated by the runs
+# that stay layered, so its error is large; the ratio's error is propagated from both means'.
+def s_max_of(folder, pattern):
+    values = [json.load(open(f))["runs"][0]["S_max"]
+              for f in sorted(glob.glob(os.path.join(DIR, folder, "runs", pattern, "analysis.json")))]
+    return mean_stderr(values) if values else None
+
+
+layering_s_max = {f"mu={m:g}": s_max_of("layering/placement", f"friction-{m:g}_dt-0.001_seed-*") for m in (0.0, 0.1, 0.25)}
+a, b = layering_s_max["mu=0"], layering_s_max["mu=0.25"]
+if a and b and a["stderr"] is not None and b["stderr"] is not None:
+    ratio = a["mean"] / b["mean"]
+    layering_s_max["ratio_mu0_to_mu0.25"] = {
+        "mean": ratio, "stderr": ratio * math.hypot(a["stderr"] / a["mean"], b["stderr"] / b["mean"]),
+        "seeds": min(a["seeds"], b["seeds"])}
+s_max["layering_runs_200_strain"] = layering_s_max
 claim("C8", "S_max of rough spheres falls by more than 10x from mu = 0 to 0.25, then levels off", s_max, holds,
       "S_max(0)/S_max(0.25) > 10 and S_max(mu >= 0.5) within a factor 2 of S_max(0.25); S_max = the S(q_y) peak over 1.6 <= lambda <= 2.4")
 
@@ -179,11 +201,6 @@ def nc_drift(run):
     if k == 0 or len(full) < 2 * k:
         return None
     return 100.0 * (sum(full[-k:]) / sum(full[:k]) - 1.0)
-
-
-def mean_stderr(values):
-    m, se = mean_se(values)
-    return {"mean": m, "stderr": se, "seeds": len(values)}
 
 
 drift = {}
