@@ -54,7 +54,8 @@ def warmup_section():
             paired.append(span + " | ".join(changes) + " |")
     header = ["window (strain)", "runs"] + [k[0] for k in KEYS]
     return ("## A longer warm-up\n\nThe rough frictionless runs from placement (μ = 0, Δγ = 10⁻³): each "
-            "observable over a window of 100 strain, by where the window starts (the warm-up it stands for). Mean ± standard error over the runs.\n\n" + table(header, absolute)
+            "observable over a window of 100 strain, by where the window starts (the warm-up it stands for). "
+            "Mean ± standard error over the runs.\n\n" + table(header, absolute)
             + f"\nThe same, as each run's change from its own {starts[0]}–{starts[0] + 100} window, in per cent:\n\n"
             + table(header, paired))
 
