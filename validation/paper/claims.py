@@ -47,6 +47,16 @@ def value(campaign, key, **wanted):
     return {"mean": p[key], "stderr": p[key + "_stderr"], "seeds": p["finished"]}
 
 
+def run_files(folder, pattern, filename):
+    """DIR/folder/runs/PATTERN/filename of the committed runs whose names match PATTERN, sorted."""
+    return sorted(glob.glob(os.path.join(DIR, folder, "runs", pattern, filename)))
+
+
+def run_analyses(folder, pattern):
+    """The per-run entries of those runs' analysis.json."""
+    return [json.load(open(f))["runs"][0] for f in run_files(folder, pattern, "analysis.json")]
+
+
 def mean_stderr(values):
     m, se = mean_se(values)
     return {"mean": m, "stderr": se, "seeds": len(values)}
@@ -151,8 +161,7 @@ if all(v is not None for v in s_max.values()):
 # each mu), beside the verdict, which rests on fig9a: S_max at mu = 0 is dominated by the runs
 # that stay layered, so its error is large; the ratio's error is propagated from both means'.
 def s_max_of(folder, pattern):
-    values = [json.load(open(f))["runs"][0]["S_max"]
-              for f in sorted(glob.glob(os.path.join(DIR, folder, "runs", pattern, "analysis.json")))]
+    values = [r["S_max"] for r in run_analyses(folder, pattern)]
     return mean_stderr(values) if values else None
 
 
@@ -185,7 +194,7 @@ def runs_of(campaign, **wanted):
     p = point(campaign, **wanted)
     if p is None:
         return []
-    return [json.load(open(f))["runs"][0] for f in sorted(glob.glob(os.path.join(DIR, campaign, "runs", p["point"] + "_seed-*", "analysis.json")))]
+    return run_analyses(campaign, p["point"] + "_seed-*")
 
 
 # C13: steady state by strain ~20, except rough frictionless at phi = 0.45 (~80). The automatic
@@ -205,7 +214,7 @@ def nc_drift(run):
 
 drift = {}
 for p in CAMPAIGNS["fig9a"]["points"]:
-    runs = [json.load(open(f))["runs"][0] for f in sorted(glob.glob(os.path.join(DIR, "fig9a", "runs", p["point"] + "_seed-*", "analysis.json")))]
+    runs = run_analyses("fig9a", p["point"] + "_seed-*")
     values = [d for d in map(nc_drift, runs) if d is not None]
     # A point without runs yet stays in the numbers with 0 seeds, so the verdict is provisional.
     drift[p["point"]] = mean_stderr(values) if values else {"mean": None, "stderr": None, "seeds": 0}
@@ -235,7 +244,7 @@ claim("C14", "the diffusive regime starts gamma0 = 30-70 strain after steady sta
 # at tau = 3-5, before it turns). A decay to a single negative lobe and back is 2 swings; an
 # oscillation is 3 or more. Per run, from runs/NAME/c_yy.csv (collect.sh).
 def c_yy_swings_of(folder, pattern):
-    return [c_yy_swings(read_c_yy(f)) for f in sorted(glob.glob(os.path.join(DIR, folder, "runs", pattern, "c_yy.csv")))]
+    return [c_yy_swings(read_c_yy(f)) for f in run_files(folder, pattern, "c_yy.csv")]
 
 
 def fig9a_swings(eps, mu):
