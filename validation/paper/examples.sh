@@ -4,16 +4,23 @@
 # the fig9a campaign at each of the four states, from the campaign directory's trajectories.
 # The small tables are kept in validation/paper/fig9a/examples/STATE/; plot_examples.py draws
 # them (redraw.sh calls it).
-# Usage: bash validation/paper/examples.sh CAMPAIGN_DIR [LUBDYN]
+# Usage: bash validation/paper/examples.sh CAMPAIGN_DIR [LUBDYN [STATE ...]]
 #   e.g. bash validation/paper/examples.sh /path/runs/fig9a
+# STATE (eps-0.002_mu-0.25, ...) limits the work to those states, so that a campaign directory
+# holding only some of a state's seeds does not replace the example kept from all of them.
 set -euo pipefail
 src="${1:?fig9a campaign directory}"
 lubdyn="${2:-build/src/lubdyn}"
+shift $(($# < 2 ? $# : 2))
+only=("$@")
 cd "$(dirname "$0")/../.."
 tmp="$(mktemp -d)"
 trap 'rm -rf "$tmp"' EXIT
 for state in "0.02 0" "0.002 0" "0.02 0.25" "0.002 0.25"; do
   set -- $state
+  if ((${#only[@]})) && [[ ! " ${only[*]} " == *" eps-$1_mu-$2 "* ]]; then
+    continue
+  fi
   runs=()
   for run in "$src"/runs/friction-$2_roughness-$1_seed-*/; do
     [ -f "$run/summary.json" ] && runs+=("$run")
