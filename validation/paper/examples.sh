@@ -4,6 +4,7 @@
 # the fig9a campaign at each of the four states, from the campaign directory's trajectories.
 # The small tables are kept in validation/paper/fig9a/examples/STATE/; plot_examples.py draws
 # them (redraw.sh calls it).
+# Runs without a trajectory (put in place by restore_committed.sh) are left out.
 # Usage: bash validation/paper/examples.sh CAMPAIGN_DIR [LUBDYN [STATE ...]]
 #   e.g. bash validation/paper/examples.sh /path/runs/fig9a
 # STATE (eps-0.002_mu-0.25, ...) limits the work to those states, so that a campaign directory
@@ -23,7 +24,7 @@ for state in "0.02 0" "0.002 0" "0.02 0.25" "0.002 0.25"; do
   fi
   runs=()
   for run in "$src"/runs/friction-$2_roughness-$1_seed-*/; do
-    [ -f "$run/summary.json" ] && runs+=("$run")
+    [ -f "$run/summary.json" ] && [ -f "$run/trajectory.h5" ] && runs+=("$run")  # restored runs have none
   done
   dest="validation/paper/fig9a/examples/eps-$1_mu-$2"
   if [ "${#runs[@]}" -eq 0 ]; then
