@@ -151,27 +151,35 @@ claim("C6", "rough spheres diffuse more than smooth for mu >= 0.25", pairs,
       all_of([greater(v["rough"], v["smooth"]) for v in pairs.values()]), "D_yy(rough) significantly above D_yy(smooth) at each mu >= 0.25")
 
 # C8: S_max of rough spheres falls by more than 10x from mu = 0 to 0.25, then levels off.
+def ratio_of(a, b):
+    """a / b with its standard error propagated from both means' (None without data). S_max at
+    mu = 0 is dominated by the runs that stay layered, so this error is large."""
+    if not a or not b or a["stderr"] is None or b["stderr"] is None:
+        return None
+    ratio = a["mean"] / b["mean"]
+    return {"mean": ratio, "stderr": ratio * math.hypot(a["stderr"] / a["mean"], b["stderr"] / b["mean"]),
+            "seeds": min(a["seeds"], b["seeds"])}
+
+
 s_max = series("fig9a", "S_max", "mu", MUS, eps=ROUGH)
 holds = None
 if all(v is not None for v in s_max.values()):
     drop = s_max["mu=0"]["mean"] / s_max["mu=0.25"]["mean"]
     level = all(0.5 < s_max[f"mu={m:g}"]["mean"] / s_max["mu=0.25"]["mean"] < 2.0 for m in (0.5, 0.75, 1.0))
     holds = drop > 10.0 and level
+s_max["ratio_mu0_to_mu0.25"] = ratio_of(s_max["mu=0"], s_max["mu=0.25"])
+
+
 # The same fall on layering/'s 200-strain runs from placement (seeds 5-8, the same placements at
-# each mu), beside the verdict, which rests on fig9a: S_max at mu = 0 is dominated by the runs
-# that stay layered, so its error is large; the ratio's error is propagated from both means'.
+# each mu), beside the verdict, which rests on fig9a.
 def s_max_of(folder, pattern):
     values = [r["S_max"] for r in run_analyses(folder, pattern)]
     return mean_stderr(values) if values else None
 
 
 layering_s_max = {f"mu={m:g}": s_max_of("layering/placement", f"friction-{m:g}_dt-0.001_seed-*") for m in (0.0, 0.1, 0.25)}
-a, b = layering_s_max["mu=0"], layering_s_max["mu=0.25"]
-if a and b and a["stderr"] is not None and b["stderr"] is not None:
-    ratio = a["mean"] / b["mean"]
-    layering_s_max["ratio_mu0_to_mu0.25"] = {
-        "mean": ratio, "stderr": ratio * math.hypot(a["stderr"] / a["mean"], b["stderr"] / b["mean"]),
-        "seeds": min(a["seeds"], b["seeds"])}
+if (ratio := ratio_of(layering_s_max["mu=0"], layering_s_max["mu=0.25"])) is not None:
+    layering_s_max["ratio_mu0_to_mu0.25"] = ratio
 s_max["layering_runs_200_strain"] = layering_s_max
 claim("C8", "S_max of rough spheres falls by more than 10x from mu = 0 to 0.25, then levels off", s_max, holds,
       "S_max(0)/S_max(0.25) > 10 and S_max(mu >= 0.5) within a factor 2 of S_max(0.25); S_max = the S(q_y) peak over 1.6 <= lambda <= 2.4")
