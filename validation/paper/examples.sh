@@ -14,9 +14,8 @@ src="${1:?fig9a campaign directory}"
 lubdyn="${2:-build/src/lubdyn}"
 shift $(($# < 2 ? $# : 2))
 only=("$@")
+src="$(cd "$src" && pwd)"
 cd "$(dirname "$0")/../.."
-tmp="$(mktemp -d)"
-trap 'rm -rf "$tmp"' EXIT
 for state in "0.02 0" "0.002 0" "0.02 0.25" "0.002 0.25"; do
   set -- $state
   if ((${#only[@]})) && [[ ! " ${only[*]} " == *" eps-$1_mu-$2 "* ]]; then
@@ -31,10 +30,13 @@ for state in "0.02 0" "0.002 0" "0.02 0.25" "0.002 0.25"; do
     echo "examples: no finished run at eps = $1, mu = $2 yet"
     continue
   fi
-  "$lubdyn" analyze "${runs[@]}" --out "$tmp/$1-$2" --force --quiet --no-plots
+  # Written inside the campaign directory, so that analysis.json names each run's trajectory
+  # relative to it (../../runs/NAME/trajectory.h5), not by this machine's path.
+  out="$src/examples/eps-$1_mu-$2"
+  "$lubdyn" analyze "${runs[@]}" --out "$out" --force --quiet --no-plots
   mkdir -p "$dest"
   for f in analysis.json msd.csv pair_correlation.csv structure_factor.csv velocity_autocorrelation.csv; do
-    cp "$tmp/$1-$2/$f" "$dest/$f"
+    cp "$out/$f" "$dest/$f"
   done
   echo "examples: eps = $1, mu = $2 from ${#runs[@]} runs into $dest"
 done
