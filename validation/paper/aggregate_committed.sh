@@ -11,7 +11,8 @@ dest="${2:?destination folder, holding runs/NAME/summary.json and analysis.json}
 lubdyn="${3:-build/src/lubdyn}"
 tmp="$(mktemp -d)"
 trap 'rm -rf "$tmp"' EXIT
-"$lubdyn" campaign expand "$campaign" --out "$tmp" > "$tmp/expand.log" 2>&1 || { cat "$tmp/expand.log" >&2; exit 1; }
+# The campaign expanded into $tmp with the committed runs in place (restore_committed.sh).
+bash "$(dirname "$0")/restore_committed.sh" "$campaign" "$dest" "$tmp" "$lubdyn" > /dev/null
 # The manifest names the campaign by its absolute path; the committed table names it as given.
 /usr/bin/python3 - "$tmp/manifest.json" "$campaign" <<'PY'
 import json, sys
@@ -22,22 +23,11 @@ manifest["campaign"] = campaign
 with open(path, "w") as f:
     json.dump(manifest, f)
 PY
-placed=0
-for run in "$dest"/runs/*/; do
-  [ -d "$run" ] || continue
-  name="$(basename "$run")"
-  if [ ! -f "$tmp/configs/$name.json" ]; then
-    echo "aggregate_committed: $dest/runs/$name is not a run of $campaign" >&2
-    exit 1
-  fi
-  mkdir -p "$tmp/runs/$name/analysis"
-  cp "$run/summary.json" "$tmp/runs/$name/summary.json"
-  cp "$run/analysis.json" "$tmp/runs/$name/analysis/analysis.json"
-  placed=$((placed + 1))
-done
+shopt -s nullglob
+placed_runs=("$tmp"/runs/*/)
 status=0
 "$lubdyn" campaign aggregate "$tmp" > /dev/null 2> "$tmp/aggregate.log" || status=$?
 # 3: some runs are not finished, which is what this table is for.
 [ "$status" -eq 0 ] || [ "$status" -eq 3 ] || { cat "$tmp/aggregate.log" >&2; exit "$status"; }
 cp "$tmp/campaign.csv" "$tmp/campaign.json" "$dest/"
-echo "aggregate_committed: $placed finished runs into $dest/campaign.csv"
+echo "aggregate_committed: ${#placed_runs[@]} finished runs into $dest/campaign.csv"

@@ -15,8 +15,12 @@ lubdyn="${4:-build/src/lubdyn}"
 "$lubdyn" campaign expand "$campaign" --out "$dir" --quiet
 restored=0
 for run in "$committed"/runs/*/; do
-  [ -f "$run/summary.json" ] && [ -f "$run/analysis.json" ] || continue
+  [ -d "$run" ] || continue
   name="$(basename "$run")"
+  if [ ! -f "$run/summary.json" ] || [ ! -f "$run/analysis.json" ]; then
+    echo "restore_committed: $run lacks summary.json or analysis.json" >&2
+    exit 1
+  fi
   if [ ! -f "$dir/configs/$name.json" ]; then
     echo "restore_committed: $run is not a run of $campaign" >&2
     exit 1
