@@ -29,6 +29,7 @@ add_library(lubdyn_core
   mobility/mobility_solver.cpp
   mobility/threading.cpp
   model/contact_bookkeeping.cpp
+  model/cutoff_switch.cpp
   model/particle_stress.cpp
   model/suspension_model.cpp
   integrators/adams_bashforth4.cpp

@@ -12,6 +12,7 @@ add_executable(lubdyn_unit_tests
   test_subdomains.cpp
   test_block_solve.cpp
   test_adams_bashforth.cpp
+  test_cutoff_switch.cpp
   test_cvode.cpp
   test_config.cpp
   test_smoke_run.cpp

@@ -257,13 +257,16 @@ double return_error(const fs::path& dir, double tolerance) {
 
 // Stokes flow is reversible: a contact-free suspension sheared by 4 and back by 4 returns to
 // its start, up to the integrator's error, which must shrink with its tolerance: measured
-// 6.8e-6 at rtol 1e-9 and 7.2e-9 at 1e-12 (CVODE restarting at every lubrication cutoff
-// crossing). A sign left forward after the reversal leaves an O(1) error at any tolerance.
+// 2.3e-7 at rtol 1e-9 and 6e-10 to 9e-10 at 1e-12 (CVODE restarting at each of the six
+// lubrication cutoff crossings), alike with three BLAS kernels under CHOLMOD. A sign left
+// forward after the reversal leaves an O(1) error at any tolerance. The tight bound also
+// holds the cutoff switch to step ends (cutoff_switch.cpp): switched by the gap of each trial
+// state, the error at 1e-12 was 7e-9 to 1.1e-7, by the BLAS kernel's rounding.
 // The Lees–Edwards offset runs back to 0 with the flow.
 TEST(ShearReversalRun, ContactFreeSuspensionReturnsToItsStart) {
   const fs::path dir = testing::scratch_directory("reversal-return");
   const double loose = return_error(dir, 1e-9), tight = return_error(dir, 1e-12);
-  EXPECT_LT(tight, 1e-7);
+  EXPECT_LT(tight, 5e-9);
   EXPECT_LT(tight, loose / 50.0) << "the return error does not shrink with the tolerance";
 }
 

@@ -57,6 +57,7 @@ void SuspensionModel::for_each_pair_by_rows(Body body) {
 }
 
 void SuspensionModel::begin_step(double strain, const double* x, double* dxdt) {
+  if (cutoff_switched_at_steps_ && !switches_valid_) set_lubrication_switches(strain, x);
   evaluate(strain, x, dxdt);  // its assembly refreshed the index
   {
     const ScopedSeconds timed(times_.contacts);
@@ -158,6 +159,7 @@ void SuspensionModel::end_step(double strain_old, double strain_new, const doubl
     }
   }
   if (!gap_recorded) record_min_gap(strain_new, x_new);
+  if (cutoff_switched_at_steps_) set_lubrication_switches(strain_new, x_new);
   sync_event_slots();
 }
 

@@ -166,7 +166,7 @@ double SuspensionModel::visit_pair_terms(std::size_t k, double strain, const dou
   const physics::ContactLaw law = contact_law(i, j);
   // Lubrication in the scaled gap ξ = 2h/(a_α + a_β), which is h for equal spheres (§12).
   const double xi = equal ? g.gap : radii.scaled_gap(g.gap);
-  const bool lubricated = xi <= parameters_.lubrication_cutoff, touching = law.in_contact(g.gap);
+  const bool lubricated = lubrication_on(i, j, xi), touching = law.in_contact(g.gap);
   if (!lubricated && !touching) return g.gap;
   const Vec3 normal = g.normal();
   if (lubricated && equal) {
@@ -419,6 +419,10 @@ void SuspensionModel::sync_event_slots() {
 }
 
 int SuspensionModel::event_count() {
+  if (parameters_.events == EventSet::contacts_and_cutoff && !cutoff_switched_at_steps_) {
+    cutoff_switched_at_steps_ = true;  // from now on the switch moves at step ends (cutoff_switch.cpp)
+    switches_valid_ = false;
+  }
   sync_event_slots();
   published_slots_ = slot_pair_.size();
   layout_changed_ = false;
@@ -486,6 +490,7 @@ bool SuspensionModel::handle_events(double /*strain*/, const double* /*x*/, std:
       ++counters_.cutoff_crossings;
     }
   }
+  if (per_slot == 2) switch_at_located_crossings(found);
   return jump;
 }
 
@@ -530,6 +535,7 @@ void SuspensionModel::restore(const ModelSnapshot& s) {
   solution_ = Eigen::Map<const Eigen::VectorXd>(s.last_solution.data(), solution_.size());
   forget_solver_history();  // the snapshot holds the last solution only (as at a checkpoint)
   slots_synced_for_build_ = -1;
+  switches_valid_ = false;  // set from the restored state's gaps, as they were at that step end
 }
 
 }  // namespace lubdyn::model

@@ -27,7 +27,8 @@ class DynamicsModel {
 
   // --- Events, for integrators that locate them (CVODE root finding). ---------------------
   /// Number of event functions; calling it makes the current layout the one in use. It stays
-  /// valid until event_layout_changed() returns true.
+  /// valid until event_layout_changed() returns true. A model may then leave switches of its
+  /// right-hand side (the lubrication cutoff) to handle_events, so that it is smooth in a step.
   virtual int event_count() { return 0; }
   /// Event functions at (strain, x): a sign change marks an event (e.g. h − 2ε of a pair).
   virtual void event_functions(double /*strain*/, const double* /*x*/, double* /*g*/) {}

@@ -361,6 +361,17 @@ class SuspensionModel final : public integrators::DynamicsModel {
   std::int64_t slots_synced_for_build_ = -1;
   std::size_t published_slots_ = 0;  // slots the integrator knows about
   bool layout_changed_ = false;
+  // The lubrication switch at h_c (cutoff_switch.cpp). Once an integrator takes the cutoff
+  // among its events, each pair's lubrication is on or off as at the last accepted step end
+  // (or as the located crossing made it), not by the gap of each trial state.
+  bool cutoff_switched_at_steps_ = false;
+  bool switches_valid_ = false;  // false: set from the gaps at the next step
+  // On or off, by pair key, for the pairs listed at the last step end. A pair listed since
+  // (a long step, the list rebuilt at one of its trial states) goes by its gap until the next.
+  std::unordered_map<std::uint64_t, bool> lubrication_switch_;
+  bool lubrication_on(int i, int j, double scaled_gap) const;
+  void set_lubrication_switches(double strain, const double* x);
+  void switch_at_located_crossings(std::span<const int> found);
 };
 
 }  // namespace lubdyn::model
