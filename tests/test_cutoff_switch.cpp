@@ -13,21 +13,22 @@
 namespace lubdyn {
 namespace {
 
-/// The two spheres' velocities at gap h along the compressional axis, where lubrication
-/// slows their approach (state: 0 at the origin, 1 at (2 + h) n).
-std::array<double, 6> velocities_at(model::SuspensionModel& m, double h) {
+/// The two spheres at gap h along the compressional axis, where lubrication slows their
+/// approach: 0 at the origin, 1 at (2 + h) n.
+std::array<double, 6> pair_at(double h) {
   const Vec3 r = (2.0 + h) * Vec3(-1.0, 1.0, 0.0).normalized();
-  const double x[6] = {0.0, 0.0, 0.0, r.x(), r.y(), r.z()};
+  return {0.0, 0.0, 0.0, r.x(), r.y(), r.z()};
+}
+
+std::array<double, 6> velocities_at(model::SuspensionModel& m, double h) {
   std::array<double, 6> v{};
-  m.velocities(0.0, x, v.data());
+  m.velocities(0.0, pair_at(h).data(), v.data());
   return v;
 }
 
 void begin_step_at(model::SuspensionModel& m, double h) {
-  const Vec3 r = (2.0 + h) * Vec3(-1.0, 1.0, 0.0).normalized();
-  const double x[6] = {0.0, 0.0, 0.0, r.x(), r.y(), r.z()};
-  double v[6];
-  m.begin_step(0.0, x, v);
+  std::array<double, 6> v{};
+  m.begin_step(0.0, pair_at(h).data(), v.data());
 }
 
 // At h = 0.55, just beyond h_c = 0.5: a pair that started the step inside keeps its

@@ -11,11 +11,9 @@
 
 namespace lubdyn::model {
 
-bool SuspensionModel::lubrication_on(int i, int j, double scaled_gap) const {
-  if (cutoff_switched_at_steps_)
-    if (const auto it = lubrication_switch_.find(geometry::pair_key(i, j)); it != lubrication_switch_.end())
-      return it->second;
-  return scaled_gap <= parameters_.lubrication_cutoff;
+bool SuspensionModel::switched_lubrication_on(int i, int j, double scaled_gap) const {
+  const auto it = lubrication_switch_.find(geometry::pair_key(i, j));
+  return it != lubrication_switch_.end() ? it->second : inside_lubrication_cutoff(scaled_gap);
 }
 
 void SuspensionModel::set_lubrication_switches(double strain, const double* x) {
@@ -26,7 +24,7 @@ void SuspensionModel::set_lubrication_switches(double strain, const double* x) {
   for (const auto& pr : neighbours_.pairs()) {
     const double gap = pair_geometry(pr.i, pr.j, x, strain).gap;
     const double xi = radii_.empty() ? gap : pair_radii(pr.i, pr.j).scaled_gap(gap);
-    lubrication_switch_.emplace(geometry::pair_key(pr.i, pr.j), xi <= parameters_.lubrication_cutoff);
+    lubrication_switch_.emplace(geometry::pair_key(pr.i, pr.j), inside_lubrication_cutoff(xi));
   }
   switches_valid_ = true;
 }

@@ -369,7 +369,13 @@ class SuspensionModel final : public integrators::DynamicsModel {
   // On or off, by pair key, for the pairs listed at the last step end. A pair listed since
   // (a long step, the list rebuilt at one of its trial states) goes by its gap until the next.
   std::unordered_map<std::uint64_t, bool> lubrication_switch_;
-  bool lubrication_on(int i, int j, double scaled_gap) const;
+  /// Whether pair (i, j) at scaled gap ξ is lubricated: by the gap, or by its switch once the
+  /// crossings are located. Inline: the assembly asks it of every listed pair at every solve.
+  bool lubrication_on(int i, int j, double scaled_gap) const {
+    return cutoff_switched_at_steps_ ? switched_lubrication_on(i, j, scaled_gap) : inside_lubrication_cutoff(scaled_gap);
+  }
+  bool inside_lubrication_cutoff(double scaled_gap) const { return scaled_gap <= parameters_.lubrication_cutoff; }
+  bool switched_lubrication_on(int i, int j, double scaled_gap) const;
   void set_lubrication_switches(double strain, const double* x);
   void switch_at_located_crossings(std::span<const int> found);
 };
