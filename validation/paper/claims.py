@@ -26,7 +26,8 @@ def load(name):
     return json.load(open(path)) if os.path.exists(path) else {"points": []}
 
 
-CAMPAIGNS = {name: load(name) for name in ("fig3b", "fig9a", "fig9b")}
+# fig9a_seeds5-8: seeds 5-8 of fig9a's two mu = 0.25 points, pooled with fig9a's for C6.
+CAMPAIGNS = {name: load(name) for name in ("fig3b", "fig9a", "fig9b", "fig9a_seeds5-8")}
 
 
 def point(campaign, **wanted):
@@ -55,6 +56,14 @@ def run_files(folder, pattern, filename):
 def run_analyses(folder, pattern):
     """The per-run entries of those runs' analysis.json."""
     return [json.load(open(f))["runs"][0] for f in run_files(folder, pattern, "analysis.json")]
+
+
+def runs_of(campaign, **wanted):
+    """The per-run analyses of a campaign's point."""
+    p = point(campaign, **wanted)
+    if p is None:
+        return []
+    return run_analyses(campaign, p["point"] + "_seed-*")
 
 
 def mean_stderr(values):
@@ -144,9 +153,18 @@ for cid, key, text in (("C5", "D_yy", "D_yy rises with mu at phi = 0.45, faster 
     claim(cid, text, numbers, all_of([rises, faster]),
           "value(mu = 1) significantly above value(mu = 0) for both eps, and the rise from mu = 0 to 0.25 larger for rough")
 
-# C6: rough above smooth for mu >= 0.25.
+# C6: rough above smooth for mu >= 0.25. At mu = 0.25, where the two curves meet, 4 seeds
+# leave them 1.8 standard errors apart; there the test pools fig9a's seeds 1-4 with
+# fig9a_seeds5-8's 5-8 (the issue's 8 seeds at phi = 0.45), from the runs' analyses.
+def pooled_d_yy(eps, mu):
+    values = [r["D_yy"] for c in ("fig9a", "fig9a_seeds5-8") for r in runs_of(c, eps=eps, mu=mu)]
+    return mean_stderr(values) if len(values) >= 2 else None
+
+
 pairs = {f"mu={m:g}": {"rough": value("fig9a", "D_yy", eps=ROUGH, mu=m), "smooth": value("fig9a", "D_yy", eps=SMOOTH, mu=m)}
          for m in (0.25, 0.5, 0.75, 1.0)}
+pairs["mu=0.25"] = {"rough": pooled_d_yy(ROUGH, 0.25), "smooth": pooled_d_yy(SMOOTH, 0.25),
+                    "fig9a_seeds_1-4": pairs["mu=0.25"]}
 claim("C6", "rough spheres diffuse more than smooth for mu >= 0.25", pairs,
       all_of([greater(v["rough"], v["smooth"]) for v in pairs.values()]), "D_yy(rough) significantly above D_yy(smooth) at each mu >= 0.25")
 
@@ -196,14 +214,6 @@ if all(v is not None for v in at.values()):
     means = [v["mean"] for v in at.values()]
     holds = (max(means) - min(means)) / (sum(means) / len(means)) < 0.2
 claim("C12", "at mu = 0.18, D_yy changes little with eps (Fig. 9b)", at, holds, "spread (max - min) / mean below 20%")
-
-# C14 and C15 from the per-run analyses.
-def runs_of(campaign, **wanted):
-    p = point(campaign, **wanted)
-    if p is None:
-        return []
-    return run_analyses(campaign, p["point"] + "_seed-*")
-
 
 # C13: steady state by strain ~20, except rough frictionless at phi = 0.45 (~80). The automatic
 # criterion's warm-up is reported, but the test is whether N_c is still drifting after it: the
