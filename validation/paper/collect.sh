@@ -21,6 +21,8 @@ for run in "$src"/runs/*/; do
   if [ -f "$run/analysis/velocity_autocorrelation.csv" ]; then
     awk -F, -v lag_max="$lag_max" 'NR == 1 || $2 <= lag_max + 1e-7 { print $2 "," $3 }' "$run/analysis/velocity_autocorrelation.csv" \
       > "$dest/runs/$name/c_yy.csv"
+  elif [ -f "$run/analysis/c_yy.csv" ]; then  # a run restored from the committed ones
+    cp "$run/analysis/c_yy.csv" "$dest/runs/$name/c_yy.csv"
   fi
   copied=$((copied + 1))
 done

@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Start or continue a campaign on a machine that lacks its earlier runs: expand CAMPAIGN.json
 # into CAMPAIGN_DIR and put each run committed under COMMITTED (runs/NAME/summary.json and
-# analysis.json, as collect.sh copied them) in place as a finished, analysed run. The campaign
+# analysis.json, and c_yy.csv where there, as collect.sh copied them) in place as a finished, analysed run. The campaign
 # command then runs only what is not committed, and `--reuse CAMPAIGN_DIR` from another
 # campaign copies these runs too. Run directories already in CAMPAIGN_DIR are left as they are.
 # The restored runs have no trajectory: examples.sh skips them.
@@ -32,6 +32,8 @@ for run in "$committed"/runs/*/; do
   mkdir -p "$partial/analysis"
   cp "$run/summary.json" "$partial/summary.json"
   cp "$run/analysis.json" "$partial/analysis/analysis.json"
+  # The trimmed C_yy, where committed, so that collect.sh (and --reuse's copies) keep it.
+  if [ -f "$run/c_yy.csv" ]; then cp "$run/c_yy.csv" "$partial/analysis/c_yy.csv"; fi
   mv "$partial" "$dir/runs/$name"
   restored=$((restored + 1))
 done
