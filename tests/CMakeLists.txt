@@ -59,6 +59,16 @@ foreach(_c IN LISTS _run_configs)
   file(RELATIVE_PATH _name ${PROJECT_SOURCE_DIR} ${_c})
   add_test(NAME "config_check:${_name}" COMMAND lubdyn run --check ${_c} WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 endforeach()
+# Every committed campaign expands into run configs that validate (campaign expand --dry-run
+# checks each expanded run and writes nothing).
+file(GLOB _campaigns ${PROJECT_SOURCE_DIR}/configs/campaigns/*.json
+     ${PROJECT_SOURCE_DIR}/validation/paper/layering/campaign.json
+     ${PROJECT_SOURCE_DIR}/validation/paper/layering/start_campaign.json
+     ${PROJECT_SOURCE_DIR}/validation/rheology/steady_campaign.json)
+foreach(_c IN LISTS _campaigns)
+  file(RELATIVE_PATH _name ${PROJECT_SOURCE_DIR} ${_c})
+  add_test(NAME "campaign_check:${_name}" COMMAND lubdyn campaign expand --dry-run ${_c} WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+endforeach()
 file(GLOB _pair_configs ${PROJECT_SOURCE_DIR}/validation/pair/configs/*.json)
 foreach(_c IN LISTS _pair_configs)
   file(RELATIVE_PATH _name ${PROJECT_SOURCE_DIR} ${_c})
