@@ -256,7 +256,7 @@ claim("C14", "the diffusive regime starts gamma0 = 30-70 strain after steady sta
       None if not flat else all(30.0 <= g <= 70.0 for g in flat),
       "every run's gamma0 (analysis.json: where the MSD's local log-slope stays within 0.85-1.15) in [30, 70]")
 # C15: does C_yy(tau) oscillate? The rough frictionless curve ripples with a period of ~1
-# strain below zero (minima at tau ~0.8, 1.8, 2.9), so sign changes (analysis.json's
+# strain below zero (minima at tau ~0.8, 1.7, 2.9), so sign changes (analysis.json's
 # lobe_alternations, kept in the numbers) miss it. Counted instead: the swings of the curve
 # over tau <= 5 (run_stats.c_yy_swings: moves of at least 0.02, 10x the seeds' spread of C_yy
 # at tau = 3-5, before it turns). A decay to a single negative lobe and back is 2 swings; an

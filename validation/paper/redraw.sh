@@ -3,7 +3,7 @@
 #   bash validation/paper/redraw.sh
 # fig3b/campaign_*.png (against phi), fig9a/ and fig9b/campaign_*.png (against mu),
 # fig9a/examples_*.png (MSD, g(r, theta), S(q_y), C_yy of four example states), claims.json
-# and claims_table.md. Uses Debian's /usr/bin/python3 (numpy, matplotlib).
+# and claims_table.md, cost.md (the campaigns' CPU time). Uses Debian's /usr/bin/python3 (numpy, matplotlib).
 set -euo pipefail
 cd "$(dirname "$0")/../.."
 declare -A x_axis=([fig3b]=particles.volume_fraction [fig9a]=contact.friction [fig9b]=contact.friction)
@@ -18,4 +18,5 @@ if [ -d validation/paper/fig9a/examples ]; then
   /usr/bin/python3 validation/paper/plot_examples.py
 fi
 /usr/bin/python3 validation/paper/claims.py validation/paper > validation/paper/claims_table.md
-echo "redraw: validation/paper/claims.json, validation/paper/claims_table.md"
+/usr/bin/python3 validation/paper/cost.py validation/paper > validation/paper/cost.md
+echo "redraw: validation/paper/claims.json, validation/paper/claims_table.md, validation/paper/cost.md"
