@@ -26,8 +26,10 @@ def load(name):
     return json.load(open(path)) if os.path.exists(path) else {"points": []}
 
 
-# fig9a_seeds5-8: seeds 5-8 of fig9a's two mu = 0.25 points, pooled with fig9a's for C6.
 CAMPAIGNS = {name: load(name) for name in ("fig3b", "fig9a", "fig9b", "fig9a_seeds5-8")}
+# fig9a_seeds5-8 holds seeds 5-8 of three fig9a points (rough and smooth at mu = 0.25, rough at
+# mu = 0): every claim reads fig9a's runs at a point together with these, once they are there.
+POOLED = {"fig9a": ("fig9a", "fig9a_seeds5-8")}
 
 
 def point(campaign, **wanted):
@@ -41,16 +43,11 @@ def point(campaign, **wanted):
     return None
 
 
-def value(campaign, key, **wanted):
-    p = point(campaign, **wanted)
-    if p is None or p.get(key) is None or p["finished"] < 2 or p.get(key + "_stderr") is None:
-        return None
-    return {"mean": p[key], "stderr": p[key + "_stderr"], "seeds": p["finished"]}
-
-
 def run_files(folder, pattern, filename):
-    """DIR/folder/runs/PATTERN/filename of the committed runs whose names match PATTERN, sorted."""
-    return sorted(glob.glob(os.path.join(DIR, folder, "runs", pattern, filename)))
+    """DIR/folder/runs/PATTERN/filename of the committed runs whose names match PATTERN, sorted
+    (with the runs of the folders POOLED with it)."""
+    return sorted(f for each in POOLED.get(folder, (folder,))
+                  for f in glob.glob(os.path.join(DIR, each, "runs", pattern, filename)))
 
 
 def run_analyses(folder, pattern):
@@ -64,6 +61,30 @@ def runs_of(campaign, **wanted):
     if p is None:
         return []
     return run_analyses(campaign, p["point"] + "_seed-*")
+
+
+def table_value(campaign, key, **wanted):
+    """Mean, standard error and seeds of a point as its campaign.csv has them."""
+    p = point(campaign, **wanted)
+    if p is None or p.get(key) is None or p["finished"] < 2 or p.get(key + "_stderr") is None:
+        return None
+    return {"mean": p[key], "stderr": p[key + "_stderr"], "seeds": p["finished"]}
+
+
+def value(campaign, key, **wanted):
+    """table_value, or where other campaigns' seeds are POOLED with this point, the mean and
+    standard error over all its runs (each run's analysis.json, or summary.json for keys that
+    only it has), computed as `lubdyn campaign aggregate` does."""
+    p = point(campaign, **wanted)
+    extra = [f for each in POOLED.get(campaign, (campaign,))[1:]
+             for f in glob.glob(os.path.join(DIR, each, "runs", (p or {}).get("point", "?") + "_seed-*", "summary.json"))]
+    if not extra:
+        return table_value(campaign, key, **wanted)
+    values = []
+    for f in run_files(campaign, p["point"] + "_seed-*", "summary.json"):
+        run = json.load(open(os.path.join(os.path.dirname(f), "analysis.json")))["runs"][0]
+        values.append(run[key] if key in run else json.load(open(f))[key])
+    return mean_stderr(values)
 
 
 def mean_stderr(values):
@@ -153,20 +174,15 @@ for cid, key, text in (("C5", "D_yy", "D_yy rises with mu at phi = 0.45, faster 
     claim(cid, text, numbers, all_of([rises, faster]),
           "value(mu = 1) significantly above value(mu = 0) for both eps, and the rise from mu = 0 to 0.25 larger for rough")
 
-# C6: rough above smooth for mu >= 0.25. At mu = 0.25, where the two curves meet, 4 seeds
-# leave them 1.8 standard errors apart; there the test pools fig9a's seeds 1-4 with
-# fig9a_seeds5-8's 5-8 (the issue's 8 seeds at phi = 0.45), from the runs' analyses.
-def pooled_d_yy(eps, mu):
-    values = [r["D_yy"] for c in ("fig9a", "fig9a_seeds5-8") for r in runs_of(c, eps=eps, mu=mu)]
-    return mean_stderr(values) if len(values) >= 2 else None
-
-
+# C6: rough above smooth for mu >= 0.25. At mu = 0.25, where the two curves meet, fig9a's 4
+# seeds leave them 1.8 standard errors apart, so 8 seeds decide there (POOLED); fig9a's own
+# 4-seed numbers are kept beside them.
 pairs = {f"mu={m:g}": {"rough": value("fig9a", "D_yy", eps=ROUGH, mu=m), "smooth": value("fig9a", "D_yy", eps=SMOOTH, mu=m)}
          for m in (0.25, 0.5, 0.75, 1.0)}
-pairs["mu=0.25"] = {"rough": pooled_d_yy(ROUGH, 0.25), "smooth": pooled_d_yy(SMOOTH, 0.25),
-                    "fig9a_seeds_1-4": pairs["mu=0.25"]}
-claim("C6", "rough spheres diffuse more than smooth for mu >= 0.25", pairs,
-      all_of([greater(v["rough"], v["smooth"]) for v in pairs.values()]), "D_yy(rough) significantly above D_yy(smooth) at each mu >= 0.25")
+seeds_1_4 = {"rough": table_value("fig9a", "D_yy", eps=ROUGH, mu=0.25), "smooth": table_value("fig9a", "D_yy", eps=SMOOTH, mu=0.25)}
+holds = all_of([greater(v["rough"], v["smooth"]) for v in pairs.values()])
+pairs["mu=0.25"]["fig9a_seeds_1-4"] = seeds_1_4
+claim("C6", "rough spheres diffuse more than smooth for mu >= 0.25", pairs, holds, "D_yy(rough) significantly above D_yy(smooth) at each mu >= 0.25")
 
 # C8: S_max of rough spheres falls by more than 10x from mu = 0 to 0.25, then levels off.
 def ratio_of(a, b):
