@@ -76,9 +76,8 @@ def value(campaign, key, **wanted):
     standard error over all its runs (each run's analysis.json, or summary.json for keys that
     only it has), computed as `lubdyn campaign aggregate` does."""
     p = point(campaign, **wanted)
-    extra = [f for each in POOLED.get(campaign, (campaign,))[1:]
-             for f in glob.glob(os.path.join(DIR, each, "runs", (p or {}).get("point", "?") + "_seed-*", "summary.json"))]
-    if not extra:
+    if p is None or not any(run_files(other, p["point"] + "_seed-*", "summary.json")
+                            for other in POOLED.get(campaign, (campaign,))[1:]):
         return table_value(campaign, key, **wanted)
     values = []
     for f in run_files(campaign, p["point"] + "_seed-*", "summary.json"):

@@ -18,12 +18,10 @@ DIR = sys.argv[1] if len(sys.argv) > 1 else os.path.dirname(os.path.abspath(__fi
 CAMPAIGNS = ("fig9a", "fig3b", "fig9b", "fig9a_seeds5-8")
 
 
-def planned_runs(name):
-    """The campaign's runs: points x seeds of its aggregated campaign.json (0 if not there)."""
+def points_of(name):
+    """The campaign's points as its aggregated campaign.json lists them (none if not there)."""
     path = os.path.join(DIR, name, "campaign.json")
-    if not os.path.exists(path):
-        return 0
-    return sum(p["seeds"] for p in json.load(open(path))["points"])
+    return json.load(open(path))["points"] if os.path.exists(path) else []
 
 
 seen, rows = set(), []
@@ -34,7 +32,7 @@ for name in CAMPAIGNS:
         shared = digest in seen
         seen.add(digest)
         runs.append((json.load(open(f)), shared))
-    rows.append((name, planned_runs(name), runs))
+    rows.append((name, points_of(name), runs))
 
 # Mean CPU seconds of a finished run per volume fraction, over every campaign (for the estimate).
 by_phi = {}
@@ -54,22 +52,19 @@ def estimate(phi):
 
 
 total_spent = total_unpriced = total_left = 0.0
-for name, planned, runs in rows:
+for name, points, runs in rows:
     own = [s for s, shared in runs if not shared]
     priced = [s["cpu_seconds"] for s in own if "cpu_seconds" in s]
     spent = sum(priced) / 3600.0
     unpriced = sum(estimate(s["volume_fraction"]) for s in own if "cpu_seconds" not in s)
     # Runs still to come, priced by the volume fraction of this campaign's points.
-    left = 0.0
-    path = os.path.join(DIR, name, "campaign.json")
-    if os.path.exists(path):
-        for p in json.load(open(path))["points"]:
-            left += (p["seeds"] - p["finished"]) * estimate(p["parameters"].get("particles.volume_fraction", 0.45))
+    left = sum((p["seeds"] - p["finished"]) * estimate(p["parameters"].get("particles.volume_fraction", 0.45))
+               for p in points)
     total_spent += spent
     total_unpriced += unpriced
     total_left += left
     span = f"{min(priced):.0f}-{max(priced):.0f}" if priced else "-"
-    print(f"| {name} | {planned} | {len(runs)} ({len(runs) - len(own)}) | {len(priced)} of {len(own)} | {span} | "
+    print(f"| {name} | {sum(p['seeds'] for p in points)} | {len(runs)} ({len(runs) - len(own)}) | {len(priced)} of {len(own)} | {span} | "
           f"{spent:.1f} | {len(own) - len(priced)} ({unpriced:.1f}) | {left:.1f} |")
 print(f"| all | | | | | {total_spent:.1f} | ({total_unpriced:.1f}) | {total_left:.1f} |")
 print()
