@@ -2,8 +2,8 @@
 # Run campaign runs in a chosen order, one per worker, across several campaign directories.
 # `lubdyn campaign` leaves the order to Snakemake; when a campaign spans sessions and machines,
 # this runs first what completes a state point, so that what a session finishes is whole seeds
-# of the points that need them. Each run is run and analysed with the same commands as
-# workflow/Snakefile's `run` and `analyze` rules, so its outputs are those of the campaign.
+# of the points that need them. Each run is run and analysed by workflow/run_one.sh, the script
+# behind workflow/Snakefile's `run` and `analyze` rules, so its outputs are those of the campaign.
 #
 # QUEUE holds one run per line, "CAMPAIGN_DIR RUN_NAME" (a directory expanded by
 # `lubdyn campaign expand` or restore_committed.sh; RUN_NAME as in its configs/). Each worker
@@ -17,8 +17,10 @@ set -uo pipefail
 queue="$(realpath "${1:?queue file}")"
 lubdyn="$(realpath "${2:?lubdyn executable}")"
 workers="${3:-2}"
+run_one="$(realpath "$(dirname "${BASH_SOURCE[0]}")/../../workflow/run_one.sh")"
 [ -f "$queue" ] || { echo "run_queue: $queue: no such file" >&2; exit 2; }
 [ -x "$lubdyn" ] || { echo "run_queue: $lubdyn: not an executable" >&2; exit 2; }
+[ -f "$run_one" ] || { echo "run_queue: $run_one: no such file" >&2; exit 2; }
 
 log() { echo "$(date -u +%FT%TZ) worker $1: $2"; }
 
@@ -40,20 +42,15 @@ worker() {
     fi
     (
       cd "$dir" || exit 1
-      mkdir -p "runs/$name"
       if [ ! -f "runs/$name/summary.json" ]; then
         log "$id" "start $dir $name"
-        if [ -f "runs/$name/checkpoint.h5" ]; then
-          "$lubdyn" run "configs/$name.json" --out "runs/$name" --resume --quiet 2> "runs/$name/run.log"
-        else
-          "$lubdyn" run "configs/$name.json" --out "runs/$name" --force --quiet 2> "runs/$name/run.log"
-        fi
+        bash "$run_one" run "$name" "$lubdyn"
         rc=$?
         log "$id" "run exit $rc $name"
         [ "$rc" -eq 0 ] || exit "$rc"
       fi
       if [ ! -f "runs/$name/analysis/analysis.json" ]; then
-        "$lubdyn" analyze "runs/$name" --out "runs/$name/analysis" --force --quiet --no-plots 2> "runs/$name/analyze.log"
+        bash "$run_one" analyze "$name" "$lubdyn"
         log "$id" "analyze exit $? $name"
       fi
     )
