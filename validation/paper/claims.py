@@ -13,6 +13,7 @@ import glob
 import json
 import math
 import os
+import statistics
 import sys
 
 from run_stats import c_yy_swings, mean_se, read_c_yy
@@ -201,6 +202,14 @@ if all(v is not None for v in s_max.values()):
     level = all(0.5 < s_max[f"mu={m:g}"]["mean"] / s_max["mu=0.25"]["mean"] < 2.0 for m in (0.5, 0.75, 1.0))
     holds = drop > 10.0 and level
 s_max["ratio_mu0_to_mu0.25"] = ratio_of(s_max["mu=0"], s_max["mu=0.25"])
+# S_max at mu = 0 is heavy-tailed (a run that stays layered gives several times the others' peak),
+# so each run's value and the ratio of the medians, which one such run cannot carry, go beside the
+# verdict on the means.
+s_max_runs = {f"mu={m:g}": sorted(r["S_max"] for r in run_analyses("fig9a", f"friction-{m:g}_roughness-{ROUGH:g}_seed-*"))
+              for m in (0.0, 0.25)}
+s_max["per_run"] = s_max_runs
+if all(s_max_runs.values()):
+    s_max["median_ratio_mu0_to_mu0.25"] = statistics.median(s_max_runs["mu=0"]) / statistics.median(s_max_runs["mu=0.25"])
 
 
 # The same fall on layering/'s 200-strain runs from placement (seeds 5-8, the same placements at
