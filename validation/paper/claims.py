@@ -205,8 +205,7 @@ s_max["ratio_mu0_to_mu0.25"] = ratio_of(s_max["mu=0"], s_max["mu=0.25"])
 # S_max at mu = 0 is heavy-tailed (a run that stays layered gives several times the others' peak),
 # so each run's value and the ratio of the medians, which one such run cannot carry, go beside the
 # verdict on the means.
-s_max_runs = {f"mu={m:g}": sorted(r["S_max"] for r in run_analyses("fig9a", f"friction-{m:g}_roughness-{ROUGH:g}_seed-*"))
-              for m in (0.0, 0.25)}
+s_max_runs = {f"mu={m:g}": sorted(r["S_max"] for r in runs_of("fig9a", eps=ROUGH, mu=m)) for m in (0.0, 0.25)}
 s_max["per_run"] = s_max_runs
 if all(s_max_runs.values()):
     s_max["median_ratio_mu0_to_mu0.25"] = statistics.median(s_max_runs["mu=0"]) / statistics.median(s_max_runs["mu=0.25"])
